@@ -47,6 +47,8 @@ Expansion::Expansion(int order) : p_(order), n_(count_up_to(order)) {
         ez_.push_back(k);
         deg_.push_back(d);
       }
+  row_deg_.assign(stride_f32(), 0);
+  for (int j = 0; j < 3 * n_; ++j) row_deg_[j] = deg_[j % n_];
   const auto at = [&](int i, int j, int k) {
     return (i < 0 || j < 0 || k < 0 || i + j + k > p_) ? n_ : index(i, j, k);
   };
@@ -575,8 +577,7 @@ void Expansion::m2l_batch_f32(const float* const* Mf, const double* RS, const do
       // Scale row j by (R_S/s)^{|j|} on the way out (rows past 3·size() are padding, never read).
       for (int i = 0; i < 16; ++i) {
         const int jj = j0 + i;
-        const int dg = jj < 3 * n_ ? deg_[jj % n_] : 0;
-        _mm512_store_ps(MB + jj * W, _mm512_mul_ps(r[i], _mm512_load_ps(Q + dg * W)));
+        _mm512_store_ps(MB + jj * W, _mm512_mul_ps(r[i], _mm512_load_ps(Q + row_deg_[jj] * W)));
       }
     }
 #else
@@ -616,9 +617,15 @@ void Expansion::m2l_batch_f32(const float* const* Mf, const double* RS, const do
     const float* gk = G + k * W;
     int m = mb;
 #if defined(__AVX512F__)
-    m = m2l_block_f32<4>(m, me, cnt, gk, D, MB, acc);
-    m = m2l_block_f32<2>(m, me, cnt, gk, D, MB, acc);
-    m = m2l_block_f32<1>(m, me, cnt, gk, D, MB, acc);
+    m = m2l_block_f32<6>(m, me, cnt, gk, D, MB, acc);
+    switch (me - m) {  // the remainder in one block (a single-m block is load-bound)
+      case 5: m = m2l_block_f32<5>(m, me, cnt, gk, D, MB, acc); break;
+      case 4: m = m2l_block_f32<4>(m, me, cnt, gk, D, MB, acc); break;
+      case 3: m = m2l_block_f32<3>(m, me, cnt, gk, D, MB, acc); break;
+      case 2: m = m2l_block_f32<2>(m, me, cnt, gk, D, MB, acc); break;
+      case 1: m = m2l_block_f32<1>(m, me, cnt, gk, D, MB, acc); break;
+      default: break;
+    }
 #else
     for (; m < me; ++m) {
       float s0[W] = {}, s1[W] = {}, s2[W] = {};

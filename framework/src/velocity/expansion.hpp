@@ -112,6 +112,7 @@ class ROTORLAB_API Expansion {  // exported for the unit tests
   long long m2l_cost_ = 0;
   std::vector<int> idx_;
   std::vector<int> ex_, ey_, ez_, deg_;
+  std::vector<int> row_deg_;                  // |n| of float lane row j = c·size() + n (0 for padding)
   std::vector<int> mono_from_, mono_dir_;     // mono[n] = mono[from] * b[dir] / n_dir
   std::vector<double> mono_scale_;
   std::vector<int> minus_[3], minus2_[3];     // index of n − e_i, n − 2e_i (n_ = the zero slot)

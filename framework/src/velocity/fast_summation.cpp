@@ -157,6 +157,7 @@ void FastBiotSavart::Impl::build_particles(const BiotSavartSources& src) {
     // Far field with the mean δ²: the relative kernel error ≈ 1.5 Δ/h² stays below the tolerance.
     ptree.clear2[c] = 1.5 * (hi - lo) / set.tolerance;
   }
+  if (set.single) make_particles_f32();
   upward(ptree, [this](const Cell& c, double* M, double* scratch) {
     for (int i = c.begin; i < c.begin + c.count; ++i) {
       const double a[3] = {kInvFourPi * particles.ax[i], kInvFourPi * particles.ay[i],
@@ -165,6 +166,48 @@ void FastBiotSavart::Impl::build_particles(const BiotSavartSources& src) {
               particles.z[i] - c.centre[2], a, M, scratch);
     }
   });
+}
+
+// Anchors: each leaf's ancestor two levels up (depth-first, with the path from the root on a stack).
+void FastBiotSavart::Impl::make_particles_f32() {
+  velocity::ParticleF32& f = particles_f;
+  const int n = particles.size();
+  for (auto* v : {&f.x, &f.y, &f.z, &f.ax, &f.ay, &f.az, &f.d2}) v->resize(n);
+  f.run.resize(n);
+  f.anchor_id.resize(n);
+  f.anchor.clear();
+  const auto& cells = ptree.tree.cells;
+  std::vector<int> anchor_slot(cells.size(), -1), path;
+  std::vector<std::pair<int, int>> stack{{0, 0}};  // (cell, depth)
+  while (!stack.empty()) {
+    const auto [c, depth] = stack.back();
+    stack.pop_back();
+    path.resize(depth);
+    path.push_back(c);
+    const Cell& C = cells[c];
+    if (!C.leaf()) {
+      for (int k = C.child + C.nchild - 1; k >= C.child; --k) stack.push_back({k, depth + 1});
+      continue;
+    }
+    const int a = path[std::max(0, depth - 2)];
+    if (anchor_slot[a] < 0) {
+      anchor_slot[a] = static_cast<int>(f.anchor.size() / 3);
+      for (int k = 0; k < 3; ++k) f.anchor.push_back(cells[a].centre[k]);
+    }
+    const double* ac = cells[a].centre;
+    for (int i = C.begin; i < C.begin + C.count; ++i) {
+      f.anchor_id[i] = anchor_slot[a];
+      f.x[i] = static_cast<float>(particles.x[i] - ac[0]);
+      f.y[i] = static_cast<float>(particles.y[i] - ac[1]);
+      f.z[i] = static_cast<float>(particles.z[i] - ac[2]);
+      f.ax[i] = static_cast<float>(particles.ax[i]);
+      f.ay[i] = static_cast<float>(particles.ay[i]);
+      f.az[i] = static_cast<float>(particles.az[i]);
+      f.d2[i] = static_cast<float>(particles.d2[i]);
+    }
+  }
+  for (int i = n - 1; i >= 0; --i)
+    f.run[i] = (i + 1 < n && f.anchor_id[i + 1] == f.anchor_id[i]) ? f.run[i + 1] : i + 1;
 }
 
 void FastBiotSavart::Impl::build_segments(const BiotSavartSources& src) {

@@ -225,7 +225,7 @@ struct Worker {
       const bool seg = near[a].seg() != 0;
       const int nr = static_cast<int>(runs.size());
       if (!seg && !g && im.set.single) {
-        nb.gather(im.particles, runs.data(), nr, T.centre);
+        nb.gather(im.particles_f, runs.data(), nr, T.centre);
         int i = T.begin;
         for (; i + 4 <= T.begin + T.count; i += 4) {
           float X[4], Y[4], Z[4];

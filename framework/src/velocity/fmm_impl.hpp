@@ -44,12 +44,14 @@ struct FastBiotSavart::Impl {
   velocity::Settings set;
   velocity::Expansion exp;
   velocity::ParticleSoA particles;
+  velocity::ParticleF32 particles_f;  ///< float near-field copy (single precision only)
   velocity::SegmentSoA segments;
   velocity::SourceTree ptree, stree;
   double build_s = 0.0;
 
   Impl(const BiotSavartSources& src, const FastSummationOptions& o);
   void build_particles(const BiotSavartSources& src);
+  void make_particles_f32();
   void build_segments(const BiotSavartSources& src);
   template <class LeafFn>
   void upward(velocity::SourceTree& st, LeafFn&& leaf);

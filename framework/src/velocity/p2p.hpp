@@ -26,6 +26,16 @@ struct ParticleSoA {
   }
 };
 
+/// Particles in tree order in single precision for the near field: positions relative to an anchor
+/// (the centre of the leaf's ancestor two levels up), so the float coordinates carry ~6e-8 of that
+/// cell's size; run[i] = one past the last particle of i's maximal stretch with the same anchor.
+struct ParticleF32 {
+  HugeVector<float> x, y, z, ax, ay, az, d2;  // 64-byte aligned
+  HugeVector<int> run;                        // end of the same-anchor stretch containing i
+  HugeVector<double> anchor;                  // 3 per anchor: its centre [m]
+  HugeVector<int> anchor_id;                  // per particle
+};
+
 /// Segments in tree order: ends a, b [m], circulation [m^2/s], core radius [m].
 struct SegmentSoA {
   std::vector<double> ax, ay, az, bx, by, bz, gamma, core;
@@ -110,45 +120,55 @@ inline void p2p_particles(const ParticleSoA& s, const SourceRange* ranges, int n
 struct NearBufferF32 {
   HugeVector<float> x, y, z, ax, ay, az, d2;  // 64-byte aligned
   int n = 0;  ///< padded length
-  void gather(const ParticleSoA& s, const SourceRange* ranges, int nr, const double* c) {
+  /// Gathers the ranges from the float copy, each same-anchor stretch shifted by (anchor − c) in float
+  /// (rounding ~6e-8 of the anchor–centre distance).
+  void gather(const ParticleF32& s, const SourceRange* ranges, int nr, const double* c) {
     int total = 0;
     for (int r = 0; r < nr; ++r) total += ranges[r].end - ranges[r].begin;
     n = (total + 15) & ~15;
     for (auto* v : {&x, &y, &z, &ax, &ay, &az, &d2})
       if (static_cast<int>(v->size()) < n) v->resize(n);
     int k = 0;
-#if defined(__AVX512F__)
-    // Eight sources per step: (double − centre) → float, masked at the end of each run.
-    const __m512d c0 = _mm512_set1_pd(c[0]), c1 = _mm512_set1_pd(c[1]), c2 = _mm512_set1_pd(c[2]);
-    const double* src[7] = {s.x.data(), s.y.data(), s.z.data(), s.ax.data(), s.ay.data(),
-                            s.az.data(), s.d2.data()};
-    float* dst[7] = {x.data(), y.data(), z.data(), ax.data(), ay.data(), az.data(), d2.data()};
+    // Local pointers: the stores below may alias the members as far as the compiler knows.
+    const float* sp[7] = {s.x.data(), s.y.data(), s.z.data(), s.ax.data(), s.ay.data(), s.az.data(),
+                          s.d2.data()};
+    float* dp[7] = {x.data(), y.data(), z.data(), ax.data(), ay.data(), az.data(), d2.data()};
+    const int* run = s.run.data();
+    const int* id = s.anchor_id.data();
+    const double* anchors = s.anchor.data();
     for (int r = 0; r < nr; ++r) {
-      const int j1 = ranges[r].end;
-      for (int j = ranges[r].begin; j < j1; j += 8) {
-        const int w = std::min(8, j1 - j);
-        const __mmask8 m = static_cast<__mmask8>((1u << w) - 1u);
-        const int o = k + (j - ranges[r].begin);
-        _mm256_mask_storeu_ps(dst[0] + o, m, _mm512_cvtpd_ps(_mm512_sub_pd(_mm512_maskz_loadu_pd(m, src[0] + j), c0)));
-        _mm256_mask_storeu_ps(dst[1] + o, m, _mm512_cvtpd_ps(_mm512_sub_pd(_mm512_maskz_loadu_pd(m, src[1] + j), c1)));
-        _mm256_mask_storeu_ps(dst[2] + o, m, _mm512_cvtpd_ps(_mm512_sub_pd(_mm512_maskz_loadu_pd(m, src[2] + j), c2)));
-        for (int a = 3; a < 7; ++a)
-          _mm256_mask_storeu_ps(dst[a] + o, m, _mm512_cvtpd_ps(_mm512_maskz_loadu_pd(m, src[a] + j)));
-      }
-      k += j1 - ranges[r].begin;
-    }
+      for (int j = ranges[r].begin; j < ranges[r].end;) {
+        const int e = std::min(ranges[r].end, run[j]);
+        const double* a = anchors + 3 * id[j];
+        const float o0 = static_cast<float>(a[0] - c[0]), o1 = static_cast<float>(a[1] - c[1]),
+                    o2 = static_cast<float>(a[2] - c[2]);
+        const int len = e - j;
+#if defined(__AVX512F__)
+        const __m512 v0 = _mm512_set1_ps(o0), v1 = _mm512_set1_ps(o1), v2 = _mm512_set1_ps(o2);
+        for (int i = 0; i < len; i += 16) {
+          const __mmask16 m = len - i >= 16 ? 0xFFFF : static_cast<__mmask16>((1u << (len - i)) - 1u);
+          const int src = j + i, dst = k + i;
+          _mm512_mask_storeu_ps(dp[0] + dst, m, _mm512_add_ps(_mm512_maskz_loadu_ps(m, sp[0] + src), v0));
+          _mm512_mask_storeu_ps(dp[1] + dst, m, _mm512_add_ps(_mm512_maskz_loadu_ps(m, sp[1] + src), v1));
+          _mm512_mask_storeu_ps(dp[2] + dst, m, _mm512_add_ps(_mm512_maskz_loadu_ps(m, sp[2] + src), v2));
+          for (int a = 3; a < 7; ++a)
+            _mm512_mask_storeu_ps(dp[a] + dst, m, _mm512_maskz_loadu_ps(m, sp[a] + src));
+        }
 #else
-    for (int r = 0; r < nr; ++r)
-      for (int j = ranges[r].begin; j < ranges[r].end; ++j, ++k) {
-        x[k] = static_cast<float>(s.x[j] - c[0]);
-        y[k] = static_cast<float>(s.y[j] - c[1]);
-        z[k] = static_cast<float>(s.z[j] - c[2]);
-        ax[k] = static_cast<float>(s.ax[j]);
-        ay[k] = static_cast<float>(s.ay[j]);
-        az[k] = static_cast<float>(s.az[j]);
-        d2[k] = static_cast<float>(s.d2[j]);
-      }
+        for (int i = 0; i < len; ++i) {
+          x[k + i] = s.x[j + i] + o0;
+          y[k + i] = s.y[j + i] + o1;
+          z[k + i] = s.z[j + i] + o2;
+          ax[k + i] = s.ax[j + i];
+          ay[k + i] = s.ay[j + i];
+          az[k + i] = s.az[j + i];
+          d2[k + i] = s.d2[j + i];
+        }
 #endif
+        k += len;
+        j = e;
+      }
+    }
     for (; k < n; ++k) {
       x[k] = y[k] = z[k] = ax[k] = ay[k] = az[k] = 0.0f;
       d2[k] = 1.0f;
