@@ -64,6 +64,30 @@ void SegmentSet::induce(PointsIn x, PointsOut out) const {
   for (Eigen::Index i = 0; i < m; ++i) out.col(i) += induce(Vec3(x.col(i)));
 }
 
+void NearLattice::add_induced_velocity(PointsIn points, PointsOut out) const {
+  const double work = static_cast<double>(points.cols()) * static_cast<double>(all_.a.size());
+  if (points.cols() < 256 || work < kFastWork) return all_.induce(points, out);
+  {
+    const std::lock_guard<std::mutex> lock(fast_mutex_);
+    if (!fast_) {
+      BiotSavartSources src;
+      all_.append_to(src.segments);
+      src.segment_model = all_.core > 0.0 ? CoreModel::kVatistas : CoreModel::kSingular;
+      FastSummationOptions o;
+      o.tolerance = kFastTolerance;
+      fast_ = std::make_unique<FastBiotSavart>(src, o);
+    }
+  }
+  fast_->evaluate(points, out);
+  if (all_.origin.empty()) return;
+  SegmentSet legs;  // the semi-infinite legs only
+  legs.origin = all_.origin;
+  legs.direction = all_.direction;
+  legs.g_inf = all_.g_inf;
+  legs.core = all_.core;
+  legs.induce(points, out);
+}
+
 std::vector<double> spanwise_nodes(int panels, const std::string& spacing) {
   std::vector<double> e(panels + 1);
   for (int k = 0; k <= panels; ++k) {
@@ -267,6 +291,7 @@ const SectionState& NearLattice::solve(PointsIn onset, const SectionFunction& se
   // Everything this surface owns, for add_induced_velocity (and the quarter-chord velocity).
   all_.clear();
   all_.core = opt_.core;
+  fast_.reset();
   const Eigen::VectorXd g0 = sigma_.cwiseProduct(st.gamma);
   {
     std::vector<const Points*> ln{&pose_.bound, &pose_.trailing};

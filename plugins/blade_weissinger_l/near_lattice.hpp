@@ -45,10 +45,13 @@
 #include <Eigen/Geometry>  // cross products (before biot_savart.hpp, which needs them)
 #include <rotorlab/airfoil.hpp>
 #include <rotorlab/biot_savart.hpp>
+#include <rotorlab/fast_summation.hpp>
 #include <rotorlab/types.hpp>
 
 #include <deque>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace rotorlab::wl {
@@ -131,8 +134,14 @@ class NearLattice {
   const SectionState& state() const { return st_; }
   /// Appends the released rows since the last call and forgets them.
   void release(VortexElements& out);
-  /// ADDS the velocity of the bound vortices and the kept lattice (last solution).
-  void add_induced_velocity(PointsIn points, PointsOut out) const { all_.induce(points, out); }
+  /// ADDS the velocity of the bound vortices and the kept lattice (last solution). Many points ×
+  /// many segments (a wake grid) go through the kernel's fast summation (rotorlab/fast_summation.hpp,
+  /// relative L2 tolerance kFastTolerance, exact segment kernels in its near field); the rest, and
+  /// the semi-infinite legs, through the direct sum.
+  void add_induced_velocity(PointsIn points, PointsOut out) const;
+  /// Point × segment count from which add_induced_velocity uses the fast summation.
+  static constexpr double kFastWork = 2e6;
+  static constexpr double kFastTolerance = 1e-5;
   int rows_kept() const { return static_cast<int>(lines_.size()); }
   const SegmentSet& segments() const { return all_; }
 
@@ -152,6 +161,8 @@ class NearLattice {
   Eigen::VectorXd delta_;            ///< decambering normal velocity (warm start)
   SectionState st_;
   SegmentSet all_;                   ///< bound + kept lattice for add_induced_velocity
+  mutable std::mutex fast_mutex_;    ///< guards the lazy build of fast_
+  mutable std::unique_ptr<FastBiotSavart> fast_;  ///< over all_'s finite segments (reset per solve)
   VortexElements released_;
   bool solved_ = false;
 };
