@@ -251,9 +251,11 @@ struct Worker {
           continue;
         }
         for (const auto& r : runs) {
-          if (seg)
+          if (seg && !g)
+            velocity::p2p_segments_velocity(im.segments, r.begin, r.end, tx[i], ty[i], tz[i], u + 3 * i);
+          else if (seg)
             velocity::p2p_segments(im.segments, r.begin, r.end, tx[i], ty[i], tz[i], u + 3 * i,
-                                   g ? g + 9 * i : nullptr);
+                                   g + 9 * i);
           else
             velocity::p2p_particles_gradient(im.particles, r.begin, r.end, tx[i], ty[i], tz[i],
                                              u + 3 * i, g + 9 * i);

@@ -335,6 +335,64 @@ inline void p2p_particles_gradient(const ParticleSoA& s, int j0, int j1, double 
   for (int k = 0; k < 9; ++k) g[k] += kInvFourPi * gs[k];
 }
 
+/// u += velocity of segments j0..j1−1: rotorlab/biot_savart.hpp's segment_velocity written over the
+/// struct of arrays so that the compiler vectorises it (same operations, same special cases).
+template <CoreModel kModel>
+inline void p2p_segments_velocity(const SegmentSoA& s, int j0, int j1, double x, double y, double z,
+                                  double* u) {
+  const double* ax = s.ax.data();
+  const double* ay = s.ay.data();
+  const double* az = s.az.data();
+  const double* bx = s.bx.data();
+  const double* by = s.by.data();
+  const double* bz = s.bz.data();
+  const double* gm = s.gamma.data();
+  const double* rc = s.core.data();
+  double ux = 0.0, uy = 0.0, uz = 0.0;
+#pragma omp simd reduction(+ : ux, uy, uz)
+  for (int j = j0; j < j1; ++j) {
+    const double r0x = bx[j] - ax[j], r0y = by[j] - ay[j], r0z = bz[j] - az[j];
+    const double r1x = x - ax[j], r1y = y - ay[j], r1z = z - az[j];
+    const double r2x = x - bx[j], r2y = y - by[j], r2z = z - bz[j];
+    const double l2 = r0x * r0x + r0y * r0y + r0z * r0z;
+    const double n1 = std::sqrt(r1x * r1x + r1y * r1y + r1z * r1z);
+    const double n2 = std::sqrt(r2x * r2x + r2y * r2y + r2z * r2z);
+    const double tiny = 1e-12 * std::sqrt(l2);
+    const double cx = r1y * r2z - r1z * r2y, cy = r1z * r2x - r1x * r2z, cz = r1x * r2y - r1y * r2x;
+    const double il2 = l2 > 0.0 ? 1.0 / l2 : 0.0;
+    const double q = (cx * cx + cy * cy + cz * cz) * il2;
+    const double in1 = n1 > tiny ? 1.0 / n1 : 0.0, in2 = n2 > tiny ? 1.0 / n2 : 0.0;
+    const double sdot = r0x * (r1x * in1 - r2x * in2) + r0y * (r1y * in1 - r2y * in2) +
+                        r0z * (r1z * in1 - r2z * in2);
+    const double rc2 = rc[j] * rc[j];
+    double w;
+    if constexpr (kModel == CoreModel::kVatistas) {
+      w = 1.0 / std::sqrt(rc2 * rc2 + q * q);
+    } else if constexpr (kModel == CoreModel::kScully) {
+      w = 1.0 / (rc2 + q);
+    } else {
+      w = (q < rc2 || q <= tiny * tiny) ? 0.0 : 1.0 / q;
+    }
+    const bool on = l2 > 0.0 && n1 > tiny && n2 > tiny && std::isfinite(w);
+    const double f = on ? gm[j] * sdot * w * il2 : 0.0;
+    ux += f * cx;
+    uy += f * cy;
+    uz += f * cz;
+  }
+  u[0] += kInvFourPi * ux;
+  u[1] += kInvFourPi * uy;
+  u[2] += kInvFourPi * uz;
+}
+
+inline void p2p_segments_velocity(const SegmentSoA& s, int j0, int j1, double x, double y, double z,
+                                  double* u) {
+  switch (s.model) {
+    case CoreModel::kVatistas: return p2p_segments_velocity<CoreModel::kVatistas>(s, j0, j1, x, y, z, u);
+    case CoreModel::kScully: return p2p_segments_velocity<CoreModel::kScully>(s, j0, j1, x, y, z, u);
+    case CoreModel::kSingular: return p2p_segments_velocity<CoreModel::kSingular>(s, j0, j1, x, y, z, u);
+  }
+}
+
 /// u += velocity (and g += gradient when g is not null) of segments j0..j1−1.
 inline void p2p_segments(const SegmentSoA& s, int j0, int j1, double x, double y, double z,
                          double* u, double* g) {
