@@ -9,7 +9,7 @@ target_link_libraries(wake_vtm PRIVATE wake_vtm_core)
 rotorlab_add_test(wake_vtm_test SOURCES vtm_test.cpp LIBS wake_vtm_core)
 # Whole case through the real plugin libraries: Caradonna–Tung hover with weissinger_l + vtm.
 rotorlab_add_test(wake_vtm_integration_test
-  SOURCES caradonna_tung_vtm_test.cpp ${PROJECT_SOURCE_DIR}/tests/integration/run_case.cpp
+  SOURCES caradonna_tung_vtm_test.cpp abc_vtm_test.cpp ${PROJECT_SOURCE_DIR}/tests/integration/run_case.cpp
   LABELS integration)
 if(TARGET wake_vtm_integration_test)
   target_include_directories(wake_vtm_integration_test PRIVATE

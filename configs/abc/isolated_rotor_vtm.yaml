@@ -1,0 +1,32 @@
+# The isolated ABC coaxial rotor (isolated_rotor.yaml) with Weissinger-L blades and the Vorticity
+# Transport Model wake (docs/vtm.md): the combination of the reference study (§2.6–2.7). Both rotors'
+# blades shed into one VTM grid, so each rotor feels the other's wake as well as its blades' near
+# lattices. Trim as in the prescribed-wake case: the gain K there (uniform-inflow J⁺, τ ≈ 3 revs)
+# and a start near the prescribed-wake trim, so no start-up finite-difference estimate is needed.
+extends: isolated_rotor.yaml
+remove: [blade.stations, wake.coaxial, quick]   # the base's quick sets blade.stations; this case has no
+                                                 # quick block (it is already coarse)
+name: abc_isolated_rotor_vtm
+blade:
+  type: weissinger_l
+  panels: 12
+  spacing: cosine
+  near_wake_deg: 30
+  near_wake_closure: closed
+wake:
+  type: vtm
+  cells_per_radius: 10            # h = 0.55 m = 1.5 mean chords
+  max_distance_radii: 3           # at μ = 0.15 the wake leaves this box 3 revolutions after shedding
+vehicle:
+  initial_controls_deg: [4.86, -0.14, 0.05, 0.72]
+trim:
+  gain: [[2.964, -0.0099, 0.0169, 0.0286],
+         [0.0, 1.802, -0.0075, -40.71],
+         [0.0, 4.889, 0.0436, 16.80],
+         [0.0125, 0.0438, -5.64, -0.0456]]
+  average_revs: 1
+  tolerance: 2.0e-4
+time:
+  revolutions: 16
+  steps_per_rev: 68
+  average_revs: 1

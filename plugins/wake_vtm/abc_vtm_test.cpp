@@ -1,0 +1,82 @@
+// The isolated ABC coaxial rotor at μ = 0.15 with Weissinger-L blades and the VTM wake, controls
+// held (configs/validation/abc_rotor_vtm_momentum.yaml), against Glauert's momentum theory for the
+// pair acting as one disk: λ = μ tan α_s + λ_i, λ_i = C_T/(2 √(μ² + λ²)), α_s = 4° (Leishman,
+// Principles of Helicopter Aerodynamics, 2006, eq. 2.127; the coaxial pair as one disk carrying
+// the pair's thrust, ibid. §2.4).
+#include "integration/run_case.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+const std::string kCase =
+    std::string(ROTORLAB_SOURCE_DIR) + "/configs/validation/abc_rotor_vtm_momentum.yaml";
+
+// Area-weighted mean of the inflow λ over the blade map DIR/blade/ROTOR.csv (blade 0 over the last
+// revolution): each station weighs r Δr, Δr from the midpoints between stations (root cut-out 0.12R).
+double mean_inflow(const std::string& dir, const std::string& rotor) {
+  std::istringstream in(read_file(dir + "/blade/" + rotor + ".csv"));
+  std::string line;
+  std::vector<std::pair<double, double>> rows;  // (r/R, λ)
+  std::map<double, double> width;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'p') continue;  // comment, header
+    std::istringstream ls(line);
+    std::string psi, r, lam;
+    std::getline(ls, psi, ',');
+    std::getline(ls, r, ',');
+    std::getline(ls, lam, ',');
+    rows.emplace_back(std::stod(r), std::stod(lam));
+    width[std::stod(r)] = 0.0;
+  }
+  std::vector<double> st;
+  for (const auto& [r, w] : width) st.push_back(r);
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const double lo = i == 0 ? 0.12 : 0.5 * (st[i - 1] + st[i]);
+    const double hi = i + 1 == st.size() ? 1.0 : 0.5 * (st[i] + st[i + 1]);
+    width[st[i]] = hi - lo;
+  }
+  double sum = 0.0, area = 0.0;
+  for (const auto& [r, lam] : rows) {
+    sum += lam * r * width[r];
+    area += r * width[r];
+  }
+  return area > 0.0 ? sum / area : NAN;
+}
+}  // namespace
+
+// Measured (4 revolutions, h = R/8, last revolution averaged): pair C_T 0.011858, Glauert
+// λ_i 0.03764; computed mean λ_i 1.022 × Glauert (upper 1.011, lower 1.034). CI (3 revolutions):
+// see docs/validation.md. At h = R/10 after 8 trimmed revolutions: 1.083 (upper 1.035, lower 1.132).
+// Bands: momentum theory is the ideal uniform inflow; the real mean induced inflow of a rotor in
+// forward flight exceeds it by the non-uniformity of the loading, an induced-power factor of
+// 1.1-1.2 (Leishman 2006 §5.4), so the pair's ratio must lie in [0.95, 1.20] and each rotor's in
+// [0.90, 1.25]. A wake missing or double-counting its vorticity gives ratios near 0.5 or 2. The lower
+// rotor works in the upper's skewed wake over its rear half: its inflow is the larger.
+TEST(AbcRotorVtm, MeanInflowFollowsGlauertMomentumTheory) {
+  const RunOutput r = run_case(kCase);  // CI=true runs the case's quick: block (3 revolutions)
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double mu = 0.15, tan_a = std::tan(4.0 * M_PI / 180.0);
+  const double ct = summary_value(r.dir, "upper", "CT") + summary_value(r.dir, "lower", "CT");
+  double lam = 0.05, li = 0.0;
+  for (int i = 0; i < 100; ++i) {
+    li = ct / (2.0 * std::sqrt(mu * mu + lam * lam));
+    lam = li + mu * tan_a;
+  }
+  const double up = mean_inflow(r.dir, "upper") - mu * tan_a;
+  const double low = mean_inflow(r.dir, "lower") - mu * tan_a;
+  RecordProperty("pair_ratio", std::to_string(0.5 * (up + low) / li));
+  RecordProperty("upper_ratio", std::to_string(up / li));
+  RecordProperty("lower_ratio", std::to_string(low / li));
+  EXPECT_GT(ct, 0.010) << "the held controls are the trimmed ones (C_W = 0.012)";
+  EXPECT_NEAR(0.5 * (up + low) / li, 1.075, 0.125) << "lambda_i upper " << up << " lower " << low
+                                                   << " Glauert " << li;
+  EXPECT_NEAR(up / li, 1.075, 0.175);
+  EXPECT_NEAR(low / li, 1.075, 0.175);
+  EXPECT_GT(low, up);
+}
