@@ -161,6 +161,47 @@ void Expansion::p2m(double bx, double by, double bz, const double alpha[3], doub
   }
 }
 
+void Expansion::p2m_particles(const double* x, const double* y, const double* z, const double* ax,
+                              const double* ay, const double* az, int count, const double centre[3],
+                              double s, double* M, double* scratch) const {
+  constexpr int W = 8;
+  double* mono = reinterpret_cast<double*>((reinterpret_cast<std::uintptr_t>(scratch) + 63) &
+                                           ~static_cast<std::uintptr_t>(63));
+  double* acc = mono + n_ * W;  // acc[(c·n_ + t)·W + l]: lane l's part of M[c·n_ + t]
+  double* b = acc + 3 * n_ * W;
+  std::fill_n(acc, 3 * n_ * W, 0.0);
+  for (int i0 = 0; i0 < count; i0 += W) {
+    const int k = std::min(W, count - i0);
+    double dx[W], dy[W], dz[W], a0[W], a1[W], a2[W];
+    for (int l = 0; l < W; ++l) {
+      const bool on = l < k;
+      dx[l] = on ? x[i0 + l] - centre[0] : 0.0;
+      dy[l] = on ? y[i0 + l] - centre[1] : 0.0;
+      dz[l] = on ? z[i0 + l] - centre[2] : 0.0;
+      a0[l] = on ? s * ax[i0 + l] : 0.0;
+      a1[l] = on ? s * ay[i0 + l] : 0.0;
+      a2[l] = on ? s * az[i0 + l] : 0.0;
+    }
+    lane_monomials(dx, dy, dz, k, n_, b, mono);
+    for (int t = 0; t < n_; ++t) {
+      const double* mt = mono + t * W;
+      double* o0 = acc + t * W;
+      double* o1 = acc + (n_ + t) * W;
+      double* o2 = acc + (2 * n_ + t) * W;
+#pragma omp simd
+      for (int l = 0; l < W; ++l) {
+        o0[l] += a0[l] * mt[l];
+        o1[l] += a1[l] * mt[l];
+        o2[l] += a2[l] * mt[l];
+      }
+    }
+  }
+  for (int j = 0; j < 3 * n_; ++j) {
+    const double* a = acc + j * W;
+    M[j] += ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+  }
+}
+
 void Expansion::m2m(const double* child, double dx, double dy, double dz, double* parent,
                     double* scratch) const {
   monomials(dx, dy, dz, scratch);

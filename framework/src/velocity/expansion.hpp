@@ -31,6 +31,11 @@ class ROTORLAB_API Expansion {  // exported for the unit tests
   void derivatives(double rx, double ry, double rz, double delta2, double* D) const;
   /// M += α b^n/n! (b = source − centre); scratch holds size() doubles.
   void p2m(double bx, double by, double bz, const double alpha[3], double* M, double* scratch) const;
+  /// M += Σ_i s α_i b_i^n/n! over count particles (b_i = (x_i, y_i, z_i) − centre), eight particles
+  /// in SIMD lanes and one lane sum per coefficient at the end. scratch: m2m_scratch() doubles.
+  void p2m_particles(const double* x, const double* y, const double* z, const double* ax,
+                     const double* ay, const double* az, int count, const double centre[3],
+                     double s, double* M, double* scratch) const;
   /// parent += child shifted by d = z_child − z_parent; scratch holds size() doubles.
   void m2m(const double* child, double dx, double dy, double dz, double* parent,
            double* scratch) const;

@@ -159,12 +159,10 @@ void FastBiotSavart::Impl::build_particles(const BiotSavartSources& src) {
   }
   if (set.single) make_particles_f32();
   upward(ptree, [this](const Cell& c, double* M, double* scratch) {
-    for (int i = c.begin; i < c.begin + c.count; ++i) {
-      const double a[3] = {kInvFourPi * particles.ax[i], kInvFourPi * particles.ay[i],
-                           kInvFourPi * particles.az[i]};
-      exp.p2m(particles.x[i] - c.centre[0], particles.y[i] - c.centre[1],
-              particles.z[i] - c.centre[2], a, M, scratch);
-    }
+    const int i = c.begin;
+    exp.p2m_particles(particles.x.data() + i, particles.y.data() + i, particles.z.data() + i,
+                      particles.ax.data() + i, particles.ay.data() + i, particles.az.data() + i,
+                      c.count, c.centre, kInvFourPi, M, scratch);
   });
 }
 
