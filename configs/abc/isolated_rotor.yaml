@@ -30,7 +30,7 @@ reference:
   point: [0, 0, 0]
 rotors:
   upper:
-    hub: [-0.05322, 0, 0.76296]   # 0.068ℓ along the 4°-tilted shaft from the lower hub
+    hub: [-0.05322, 0, 0.76110]   # 0.068ℓ = 0.76296 m along the 4°-tilted shaft from the lower hub
     shaft_tilt_deg: 4
     rotation: ccw
     rpm: 345

@@ -1,5 +1,7 @@
 #include "prescribed_wake.hpp"
 
+#include <rotorlab/momentum_theory.hpp>
+
 #include <rotorlab/conventions.hpp>
 
 #include <algorithm>
@@ -93,10 +95,7 @@ void PrescribedWake::initialize(const Scene& scene) {
     rotors_[i].period = 2.0 * kPi / a.omega;
     for (std::size_t j = 0; j < i; ++j) {
       const RotorSetup& b = *scene.rotors[j].setup;
-      const Vec3 dh = a.hub - b.hub;
-      const bool parallel = std::abs(std::abs(a.e3.dot(b.e3)) - 1.0) < 1e-9;
-      const bool on_axis = (dh - dh.dot(b.e3) * b.e3).norm() < 1e-6 * b.radius;
-      if (combined_ && parallel && on_axis) {
+      if (combined_ && on_one_shaft_axis(a.hub, a.e3, b.hub, b.e3, b.radius)) {
         rotors_[i].group = rotors_[j].group;
         break;
       }

@@ -38,10 +38,7 @@ void UniformInflow::initialize(const Scene& scene) {
     d.tip_speed = r.setup->tip_speed();
     d.group = static_cast<int>(disks_.size());
     for (const auto& o : disks_) {
-      const Vec3 dh = d.hub - o.hub;
-      const bool parallel = std::abs(std::abs(d.e3.dot(o.e3)) - 1.0) < 1e-9;
-      const bool on_axis = (dh - dh.dot(o.e3) * o.e3).norm() < 1e-6 * o.radius;
-      if (combined_ && parallel && on_axis) d.group = o.group;
+      if (combined_ && on_one_shaft_axis(d.hub, d.e3, o.hub, o.e3, o.radius)) d.group = o.group;
     }
     disks_.push_back(d);
   }

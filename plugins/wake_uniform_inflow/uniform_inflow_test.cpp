@@ -99,6 +99,36 @@ TEST(UniformInflow, CoaxialRotorsShareTheCombinedThrust) {
   EXPECT_NEAR(ind.inflow_ratio(1), std::sqrt(0.006 / 2), 1e-12);
 }
 
+// The ABC pair: shafts tilted 4° forward, the upper hub 0.068ℓ = 0.76296 m up the shaft with its
+// coordinates rounded to 5 digits (1.6e-4 m = 3e-5 R off the axis). Both rotors must still share
+// the pair's thrust (the test before the fix used 1e-6 R, and the ABC rotors each saw only their
+// own thrust: half the induced inflow). A real lateral offset of 0.01 R is not a coaxial pair.
+TEST(UniformInflow, TiltedCoaxialPairWithRoundedHubsIsOnePair) {
+  NullServices s;
+  RotorSetup up, lo, off;
+  const double tilt = 4.0 * M_PI / 180.0;
+  for (RotorSetup* r : {&up, &lo, &off}) {
+    r->radius = 5.5;
+    r->omega = 36.13;
+    r->e3 = Vec3(-std::sin(tilt), 0.0, std::cos(tilt));
+  }
+  up.hub = Vec3(-0.05322, 0.0, 0.76296);  // the rounded hub of configs/abc before the fix
+  off.hub = up.hub + Vec3(0.0, 0.055, 0.0);
+  for (RotorSetup* other : {&up, &off}) {
+    Scene scene;
+    scene.rotors.resize(2);
+    scene.rotors[0].setup = other;
+    scene.rotors[1].setup = &lo;
+    scene.rotors[0].own_ct = 0.006;
+    scene.rotors[1].own_ct = 0.006;
+    UniformInflow comb(params(1.0), s);
+    comb.initialize(scene);
+    comb.advance(Step{}, scene, VortexElements{});
+    const double ct = other == &up ? 0.012 : 0.006;
+    EXPECT_NEAR(comb.inflow_ratio(1), std::sqrt(ct / 2), 1e-12) << (other == &up ? "pair" : "offset");
+  }
+}
+
 TEST(UniformInflow, RelaxationApproachesTheTargetGeometrically) {
   NullServices s;
   OneRotor r(0.008);

@@ -6,11 +6,26 @@
 // through the disk, and C_T on the rotor's own basis ρπR²(ΩR)². Limits: hover λ_i = sqrt(C_T/2);
 // axial climb λ_i = −λ_c/2 + sqrt(λ_c²/4 + C_T/2); high speed λ_i → C_T/(2μ).
 // Solved by Newton iteration from min(sqrt(|C_T|/2), |C_T|/(2μ)); the sign follows C_T.
+//
+// Coaxial pairs: two rotors share one momentum disk (the combined-disk model, Leishman §2.4 and
+// Leishman & Syal 2008) when their shafts are parallel and the hubs lie on one shaft axis; the
+// tolerance, 1e-3 R laterally and 4.5e-5 rad in angle, absorbs hub coordinates rounded in input files
+// (a 5-digit ABC hub is 1.6e-4 m off its tilted axis), far below any real lateral offset.
 #pragma once
 #include <algorithm>
 #include <cmath>
 
+#include "rotorlab/types.hpp"
+
 namespace rotorlab {
+
+/// True when rotor a (hub, unit shaft axis e3) and rotor b share one shaft axis (see above).
+inline bool on_one_shaft_axis(const Vec3& hub_a, const Vec3& e3_a, const Vec3& hub_b,
+                              const Vec3& e3_b, double radius) {
+  const Vec3 dh = hub_a - hub_b;
+  const bool parallel = std::abs(std::abs(e3_a.dot(e3_b)) - 1.0) < 1e-9;  // angle ≲ 4.5e-5 rad
+  return parallel && (dh - dh.dot(e3_b) * e3_b).norm() < 1e-3 * radius;
+}
 
 inline double glauert_inflow(double ct, double mu, double lambda_c) {
   const double act = std::abs(ct);
