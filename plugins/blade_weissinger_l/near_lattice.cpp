@@ -306,7 +306,8 @@ const SectionState& NearLattice::solve(PointsIn onset, const SectionFunction& se
   for (int s = 0; s < S; ++s)
     for (int j = 0; j < N; ++j)
       qc.col(s * N + j) = 0.5 * (pose_.bound.col(pose_.node(s, j)) + pose_.bound.col(pose_.node(s, j + 1)));
-  Points Vq = V0;
+  // Onset (without the kept rows, which all_ holds) plus the whole lattice at the bound vortex.
+  Points Vq = onset - pose_.motion;
   all_.induce(qc, Vq);
   for (int i = 0; i < P; ++i) {
     const Vec3 ch = pose_.chord_dir.col(i), nn = pose_.normal.col(i);

@@ -114,10 +114,15 @@ TEST(WeissingerWing, TimeMarchedWingReachesSteadySolution) {
   g.panels = 16;
   const WeissingerWing wing(g);
   const double alpha = deg2rad(5.0);
-  const double steady = wing.solve_steady(alpha, 1.0, thin_airfoil_section()).cl;
+  const WingResult st = wing.solve_steady(alpha, 1.0, thin_airfoil_section());
+  const double steady = st.cl;
   const WingResult marched = wing.march(alpha, 1.0, 0.1, 200, 200, Closure::Closed,
                                         thin_airfoil_section());
   EXPECT_NEAR(marched.cl / steady, 1.0, 0.01) << marched.cl << " vs " << steady;
+  // The drag too (the force direction comes from the velocity at the bound vortex: onset plus the
+  // whole kept lattice, counted once; counting the kept rows twice had given C_D = −0.0165 here
+  // against +0.00757 steady, a thrust, and rotor powers 20-50 % low): within 2 %.
+  EXPECT_NEAR(marched.cdi / st.cdi, 1.0, 0.02) << marched.cdi << " vs " << st.cdi;
   // Impulsive start: the starting vortex right behind the trailing edge halves the lift (Wagner
   // 1925, φ(0) = 1/2 in 2-D; measured 0.52 with dt = 0.05 c): accept 0.45…0.6.
   const WingResult start = wing.march(alpha, 1.0, 0.05, 1, 200, Closure::Closed,
