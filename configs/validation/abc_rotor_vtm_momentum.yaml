@@ -1,5 +1,5 @@
 # The isolated ABC coaxial rotor at μ = 0.15 (configs/abc/isolated_rotor_vtm.yaml: Weissinger-L
-# blades, VTM wake) with its controls held at the values the VTM trim reached after 8 revolutions
+# blades, VTM wake) with its controls held at the values the VTM trim reached after 16 revolutions
 # (controls_deg of that run), on a coarse grid, to compare the computed mean inflow with Glauert's
 # momentum theory for the pair acting as one disk: λ = μ tan α_s + C_T/(2 √(μ² + λ²)), α_s the 4°
 # forward shaft tilt (Leishman, Principles of Helicopter Aerodynamics, 2nd ed. 2006, eq. 2.127;
@@ -12,7 +12,7 @@ name: abc_rotor_vtm_momentum
 trim:
   type: fixed_controls
 vehicle:
-  initial_controls_deg: [7.151, -0.479, 0.378, 2.478]
+  initial_controls_deg: [7.268, -0.561, 0.815, 3.403]
 wake:
   cells_per_radius: 8
 time:

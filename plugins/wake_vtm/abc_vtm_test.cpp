@@ -50,14 +50,15 @@ double mean_inflow(const std::string& dir, const std::string& rotor) {
 }
 }  // namespace
 
-// Measured (4 revolutions, h = R/8, last revolution averaged): pair C_T 0.011858, Glauert
-// λ_i 0.03764; computed mean λ_i 1.022 × Glauert (upper 1.011, lower 1.034). CI (3 revolutions):
-// see docs/validation.md. At h = R/10 after 8 trimmed revolutions: 1.083 (upper 1.035, lower 1.132).
-// Bands: momentum theory is the ideal uniform inflow; the real mean induced inflow of a rotor in
-// forward flight exceeds it by the non-uniformity of the loading, an induced-power factor of
-// 1.1-1.2 (Leishman 2006 §5.4), so the pair's ratio must lie in [0.95, 1.20] and each rotor's in
-// [0.90, 1.25]. A wake missing or double-counting its vorticity gives ratios near 0.5 or 2. The lower
-// rotor works in the upper's skewed wake over its rear half: its inflow is the larger.
+// Measured (controls from the 16-revolution VTM trim, h = R/8, last revolution averaged): 4
+// revolutions, pair C_T 0.012366, Glauert λ_i 0.03914, computed mean λ_i 0.969 × Glauert (upper
+// 0.965, lower 0.974); CI (3 revolutions) 1.005 (0.988, 1.022). The expectation is 1: the mean
+// (uniform) component of the induced inflow of a skewed vortex wake is Glauert's value (Coleman,
+// Feingold & Stempin 1945, NACA WR L-126; the λ0 = C_T/(2V_T) of Pitt & Peters 1981, Vertica 5);
+// the computed one differs by the grid (h = R/8 puts 1.1 cells across a root chord) and the still
+// developing far wake. Bands: the pair ±10 %, each rotor ±15 %. A wake missing or double-counting its
+// vorticity gives ratios near 0.5 or 2. The lower rotor works in the upper's skewed wake over its
+// rear half: its inflow is the larger (measured in every run, by 1-3 %).
 TEST(AbcRotorVtm, MeanInflowFollowsGlauertMomentumTheory) {
   const RunOutput r = run_case(kCase);  // CI=true runs the case's quick: block (3 revolutions)
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -74,9 +75,9 @@ TEST(AbcRotorVtm, MeanInflowFollowsGlauertMomentumTheory) {
   RecordProperty("upper_ratio", std::to_string(up / li));
   RecordProperty("lower_ratio", std::to_string(low / li));
   EXPECT_GT(ct, 0.010) << "the held controls are the trimmed ones (C_W = 0.012)";
-  EXPECT_NEAR(0.5 * (up + low) / li, 1.075, 0.125) << "lambda_i upper " << up << " lower " << low
-                                                   << " Glauert " << li;
-  EXPECT_NEAR(up / li, 1.075, 0.175);
-  EXPECT_NEAR(low / li, 1.075, 0.175);
+  EXPECT_NEAR(0.5 * (up + low) / li, 1.0, 0.10) << "lambda_i upper " << up << " lower " << low
+                                               << " Glauert " << li;
+  EXPECT_NEAR(up / li, 1.0, 0.15);
+  EXPECT_NEAR(low / li, 1.0, 0.15);
   EXPECT_GT(low, up);
 }

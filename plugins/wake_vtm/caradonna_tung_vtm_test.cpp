@@ -15,12 +15,12 @@ namespace {
 const std::string kCase = std::string(ROTORLAB_SOURCE_DIR) + "/configs/validation/caradonna_tung_hover_vtm.yaml";
 }  // namespace
 
-// Measured, full case (5 revolutions, the last one averaged): C_T 0.004574 (−0.4 %); C_L at r/R 0.50,
+// Measured, full case (5 revolutions, the last one averaged): C_T 0.004565 (−0.5 %); C_L at r/R 0.50,
 // 0.68, 0.80, 0.89, 0.96: +6.1, −2.4, +1.7, −5.7, −12.2 %. Tolerances: C_T 5 % (the measurement's own
 // scatter is ±2 %, data/README §1.2); C_L 15 % (h = R/16 puts under 1.5 cells across the chord at the
 // tip, where the other blade's tip vortex passes).
 // CI (CI=true runs the case's quick: block, 3 revolutions): the far wake is still developing, C_T
-// 0.004433 (−3.4 %) and C_L +10.1, −5.2, −4.8, −15.8, −22.9 %; the C_L band is then 25 %.
+// 0.004424 (−3.6 %) and C_L +10.1, −5.2, −4.8, −15.8, −22.9 %; the C_L band is then 25 %.
 TEST(CaradonnaTungVtm, Theta8ThrustAndSectionalLift) {
   const RunOutput r = run_case(kCase);  // CI=true runs the case's quick: block (3 revolutions)
   ASSERT_EQ(r.exit_code, 0) << r.err;
