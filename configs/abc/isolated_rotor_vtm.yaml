@@ -4,8 +4,7 @@
 # lattices. Trim as in the prescribed-wake case: the gain K there (uniform-inflow J⁺, τ ≈ 3 revs)
 # and a start near the prescribed-wake trim, so no start-up finite-difference estimate is needed.
 extends: isolated_rotor.yaml
-remove: [blade.stations, wake.coaxial, quick]   # the base's quick sets blade.stations; this case has no
-                                                 # quick block (it is already coarse)
+remove: [blade.stations, wake.coaxial, quick]   # the base's quick sets blade.stations
 name: abc_isolated_rotor_vtm
 blade:
   type: weissinger_l
@@ -30,3 +29,5 @@ time:
   revolutions: 16
   steps_per_rev: 68
   average_revs: 1
+quick:
+  time.revolutions: 4

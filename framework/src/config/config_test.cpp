@@ -54,6 +54,20 @@ TEST(Yaml, ExtendsDeepMergesAndSetOverrides) {
   EXPECT_EQ(n.at_path("new.deep.key")->seq.size(), 3u);
 }
 
+// remove drops inherited keys before the file's own are merged, so a removed block can be
+// written anew (the ABC VTM case drops the base's quick: block, whose blade key it does not have).
+TEST(Yaml, RemoveActsOnInheritedKeysBeforeTheFilesOwn) {
+  const fs::path d = scratch("remove_own");
+  write(d / "base.yaml", "quick:\n  blade.stations: 20\n  time.revolutions: 2\n");
+  write(d / "child.yaml", "extends: base.yaml\nremove: [quick]\nquick:\n  time.revolutions: 3\n");
+  ConfigNode n = load_case((d / "child.yaml").string());
+  const ConfigNode* q = n.at_path("quick");
+  ASSERT_NE(q, nullptr);
+  EXPECT_EQ(q->find("blade.stations"), nullptr);
+  ASSERT_NE(q->find("time.revolutions"), nullptr);
+  EXPECT_EQ(q->find("time.revolutions")->scalar, "3");
+}
+
 TEST(Yaml, CyclicExtendsIsReported) {
   const fs::path d = scratch("cycle");
   write(d / "a.yaml", "extends: b.yaml\nx: 1\n");

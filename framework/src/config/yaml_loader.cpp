@@ -95,10 +95,8 @@ ConfigNode load_recursive(const std::string& path, std::vector<std::string>& sta
       merge_into(result, load_recursive(p.string(), stack, b->loc));
     }
   }
-  ConfigNode own = doc;
-  own.erase("extends");
-  own.erase("remove");
-  merge_into(result, own);
+  // remove acts on what the bases gave, before this file's own keys are merged: a file may drop an
+  // inherited block and write its own (e.g. a quick: block whose keys do not apply to it).
   if (const ConfigNode::Entry* rem = doc.entry("remove")) {
     std::vector<Diagnostic> diags;
     std::vector<const ConfigNode*> items;
@@ -114,6 +112,10 @@ ConfigNode load_recursive(const std::string& path, std::vector<std::string>& sta
     }
     if (!diags.empty()) throw ConfigError(diags);
   }
+  ConfigNode own = doc;
+  own.erase("extends");
+  own.erase("remove");
+  merge_into(result, own);
   stack.pop_back();
   return result;
 }
