@@ -23,11 +23,11 @@ trim:
          [0.0, 1.802, -0.0075, -40.71],
          [0.0, 4.889, 0.0436, 16.80],
          [0.0125, 0.0438, -5.64, -0.0456]]
-  average_revs: 1
-  tolerance: 2.0e-4
+  average_revs: 2
+  tolerance: 3.0e-5
 time:
-  revolutions: 16
+  revolutions: 32               # 9 min on 2 cores; the residual reached 5.2e-5 (docs/vtm.md)
   steps_per_rev: 68
-  average_revs: 1
+  average_revs: 2
 quick:
   time.revolutions: 4

@@ -57,8 +57,8 @@ double mean_inflow(const std::string& dir, const std::string& rotor) {
 // Feingold & Stempin 1945, NACA WR L-126; the λ0 = C_T/(2V_T) of Pitt & Peters 1981, Vertica 5);
 // the computed one differs by the grid (h = R/8 puts 1.1 cells across a root chord) and the still
 // developing far wake. Bands: the pair ±10 %, each rotor ±15 %. A wake missing or double-counting its
-// vorticity gives ratios near 0.5 or 2. The lower rotor works in the upper's skewed wake over its
-// rear half: its inflow is the larger (measured in every run, by 1-3 %).
+// vorticity gives ratios near 0.5 or 2. (Which rotor sees the larger mean inflow depends on the
+// controls: lower by 2-3 % here, upper by 8 % at the 32-revolution trim; not asserted.)
 TEST(AbcRotorVtm, MeanInflowFollowsGlauertMomentumTheory) {
   const RunOutput r = run_case(kCase);  // CI=true runs the case's quick: block (3 revolutions)
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -79,5 +79,4 @@ TEST(AbcRotorVtm, MeanInflowFollowsGlauertMomentumTheory) {
                                                << " Glauert " << li;
   EXPECT_NEAR(up / li, 1.0, 0.15);
   EXPECT_NEAR(low / li, 1.0, 0.15);
-  EXPECT_GT(low, up);
 }
