@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -15,22 +14,22 @@ namespace {
 const std::string kCase = std::string(ROTORLAB_SOURCE_DIR) + "/configs/validation/caradonna_tung_hover_vtm.yaml";
 }  // namespace
 
-// Measured, full case (5 revolutions, the last one averaged): C_T 0.004565 (−0.5 %); C_L at r/R 0.50,
-// 0.68, 0.80, 0.89, 0.96: +6.1, −2.4, +1.7, −5.7, −12.2 %. Tolerances: C_T 5 % (the measurement's own
-// scatter is ±2 %, data/README §1.2); C_L 15 % (h = R/16 puts under 1.5 cells across the chord at the
-// tip, where the other blade's tip vortex passes).
-// CI (CI=true runs the case's quick: block, 3 revolutions): the far wake is still developing, C_T
-// 0.004424 (−3.6 %) and C_L +10.1, −5.2, −4.8, −15.8, −22.9 %; the C_L band is then 25 %.
+// Measured, full case (60° near lattice, 5 revolutions, the last one averaged): C_T 0.004669
+// (+1.7 %); C_L at r/R 0.50, 0.68, 0.80, 0.89, 0.96: +8.1, −0.1, +2.5, −3.5, −9.4 %. At h = R/24:
+// C_T +3.4 %, C_L +3.5, −1.1, +3.5, −1.1, −5.6 % (docs/vtm.md). CI (CI=true runs the case's quick:
+// block, 4 revolutions): C_T 0.004526 (−1.4 %), C_L +1.9, −4.5, +0.5, −6.6, −13.8 %. Tolerances: C_T
+// 5 % (the measurement's own scatter is ±2 %, data/README §1.2, plus the +1.6 % grid step);
+// C_L 15 % (h = R/16 puts under 1.5 cells across the chord at the tip, where the other blade's tip
+// vortex passes).
 TEST(CaradonnaTungVtm, Theta8ThrustAndSectionalLift) {
-  const RunOutput r = run_case(kCase);  // CI=true runs the case's quick: block (3 revolutions)
+  const RunOutput r = run_case(kCase);  // CI=true runs the case's quick: block (4 revolutions)
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const double ct = summary_value(r.dir, "rotor", "CT");
   RecordProperty("CT", std::to_string(ct));
   EXPECT_NEAR(ct / 0.00459, 1.0, 0.05) << "CT = " << ct;
   const std::map<double, double> meas = {{0.50, 0.2345}, {0.68, 0.2815}, {0.80, 0.2886},
                                          {0.89, 0.3143}, {0.96, 0.2683}};
-  const char* ci = std::getenv("CI");
-  const double band = (ci && std::string(ci) == "true") ? 0.25 : 0.15;
+  const double band = 0.15;
   std::vector<double> st;
   for (const auto& [s, m] : meas) st.push_back(s);
   const auto cl = sectional_cl(r.dir, "rotor", st);
