@@ -58,6 +58,13 @@ Vec3 SegmentSet::induce(const Vec3& x) const {
   return u;
 }
 
+void SegmentSet::induce_semi_infinite(PointsIn x, PointsOut out) const {
+  if (origin.empty()) return;
+  for (Eigen::Index i = 0; i < x.cols(); ++i)
+    for (std::size_t s = 0; s < origin.size(); ++s)
+      out.col(i) += semi_infinite_velocity(Vec3(x.col(i)), origin[s], direction[s], g_inf[s], core);
+}
+
 void SegmentSet::induce(PointsIn x, PointsOut out) const {
   const Eigen::Index m = x.cols();
 #pragma omp parallel for schedule(static) if (m * static_cast<Eigen::Index>(a.size() + 1) > 20000)
@@ -79,13 +86,7 @@ void NearLattice::add_induced_velocity(PointsIn points, PointsOut out) const {
     }
   }
   fast_->evaluate(points, out);
-  if (all_.origin.empty()) return;
-  SegmentSet legs;  // the semi-infinite legs only
-  legs.origin = all_.origin;
-  legs.direction = all_.direction;
-  legs.g_inf = all_.g_inf;
-  legs.core = all_.core;
-  legs.induce(points, out);
+  all_.induce_semi_infinite(points, out);
 }
 
 std::vector<double> spanwise_nodes(int panels, const std::string& spacing) {

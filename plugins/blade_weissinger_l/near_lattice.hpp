@@ -71,6 +71,8 @@ struct SegmentSet {
   /// ADDS the induced velocity at x (3×M) into out.
   void induce(PointsIn x, PointsOut out) const;
   Vec3 induce(const Vec3& x) const;
+  /// ADDS the velocity of the semi-infinite segments only.
+  void induce_semi_infinite(PointsIn x, PointsOut out) const;
   /// Appends the finite segments to out (core = this core radius).
   void append_to(VortexElements& out) const;
 };

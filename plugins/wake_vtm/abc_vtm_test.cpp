@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,34 +16,19 @@ namespace {
 const std::string kCase =
     std::string(ROTORLAB_SOURCE_DIR) + "/configs/validation/abc_rotor_vtm_momentum.yaml";
 
-// Area-weighted mean of the inflow λ over the blade map DIR/blade/ROTOR.csv (blade 0 over the last
-// revolution): each station weighs r Δr, Δr from the midpoints between stations (root cut-out 0.12R).
+// Area-weighted mean of the inflow λ over the blade map (blade 0 over the last revolution, the same
+// number of azimuths at every station): each station weighs r Δr, Δr from the midpoints between
+// stations (root cut-out 0.12R).
 double mean_inflow(const std::string& dir, const std::string& rotor) {
-  std::istringstream in(read_file(dir + "/blade/" + rotor + ".csv"));
-  std::string line;
-  std::vector<std::pair<double, double>> rows;  // (r/R, λ)
-  std::map<double, double> width;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'p') continue;  // comment, header
-    std::istringstream ls(line);
-    std::string psi, r, lam;
-    std::getline(ls, psi, ',');
-    std::getline(ls, r, ',');
-    std::getline(ls, lam, ',');
-    rows.emplace_back(std::stod(r), std::stod(lam));
-    width[std::stod(r)] = 0.0;
-  }
+  const std::map<double, double> lam = station_means(dir, rotor, 2);
   std::vector<double> st;
-  for (const auto& [r, w] : width) st.push_back(r);
+  for (const auto& [r, l] : lam) st.push_back(r);
+  double sum = 0.0, area = 0.0;
   for (std::size_t i = 0; i < st.size(); ++i) {
     const double lo = i == 0 ? 0.12 : 0.5 * (st[i - 1] + st[i]);
     const double hi = i + 1 == st.size() ? 1.0 : 0.5 * (st[i] + st[i + 1]);
-    width[st[i]] = hi - lo;
-  }
-  double sum = 0.0, area = 0.0;
-  for (const auto& [r, lam] : rows) {
-    sum += lam * r * width[r];
-    area += r * width[r];
+    sum += lam.at(st[i]) * st[i] * (hi - lo);
+    area += st[i] * (hi - lo);
   }
   return area > 0.0 ? sum / area : NAN;
 }

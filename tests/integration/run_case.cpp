@@ -51,11 +51,10 @@ double summary_value(const std::string& dir, const std::string& block, const std
   return std::stod(v);
 }
 
-std::map<double, double> sectional_cl(const std::string& dir, const std::string& rotor,
-                                      const std::vector<double>& stations) {
+std::map<double, double> station_means(const std::string& dir, const std::string& rotor, int column) {
   std::ifstream f(dir + "/blade/" + rotor + ".csv");
   std::string line;
-  std::map<double, std::pair<double, int>> acc;  // r/R → (Σ C_l, count)
+  std::map<double, std::pair<double, int>> acc;  // r/R → (Σ value, count)
   while (std::getline(f, line)) {
     if (line.empty() || line[0] == '#' || line[0] == 'p') continue;
     std::stringstream ss(line);
@@ -63,13 +62,20 @@ std::map<double, double> sectional_cl(const std::string& dir, const std::string&
     std::string cell;
     while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
     auto& a = acc[v[1]];
-    a.first += v[4];
+    a.first += v[static_cast<std::size_t>(column)];
     a.second += 1;
   }
+  std::map<double, double> out;
+  for (const auto& [x, a] : acc) out[x] = a.first / a.second;
+  return out;
+}
+
+std::map<double, double> sectional_cl(const std::string& dir, const std::string& rotor,
+                                      const std::vector<double>& stations) {
   std::vector<double> r, cl;
-  for (const auto& [x, a] : acc) {
+  for (const auto& [x, c] : station_means(dir, rotor, 4)) {
     r.push_back(x);
-    cl.push_back(a.first / a.second);
+    cl.push_back(c);
   }
   std::map<double, double> out;
   for (double s : stations)
