@@ -59,6 +59,7 @@ def main():
     plt.plot(d["AR"], d["CLa_prandtl"], "k-", label="Prandtl lifting line, elliptic")
     plt.plot(d["AR"], d["CLa_helmbold"], "k--", label="Helmbold (approx. lifting surface)")
     plt.plot(d["AR"], d["CLa_weissinger_elliptic"], "o", label="weissinger_l, elliptic (160 panels)")
+    plt.plot(d["AR"], d["CLa_quarter_chord_elliptic"], "x", label="same, collocation: quarter_chord")
     plt.plot(d["AR"], d["CLa_weissinger_swept45"], "s", label="weissinger_l, rectangular, sweep 45 deg")
     plt.plot([5.0], [3.443], "r*", ms=12, label="Bertin & Smith Ex. 7.2 (4 panels/semispan)")
     plt.xscale("log")

@@ -214,6 +214,13 @@ const SectionState& NearLattice::solve(PointsIn onset, const SectionFunction& se
       az(i, j) = v.z();
     }
   }
+  if (opt_.quarter_chord)  // the own bound vortex by its 2-D value at 3/4 c (see LatticeOptions)
+    for (int i = 0; i < P; ++i) {
+      const double k = -1.0 / (kPi * pose_.chord(i));
+      ax(i, i) += k * pose_.normal(0, i);
+      ay(i, i) += k * pose_.normal(1, i);
+      az(i, i) += k * pose_.normal(2, i);
+    }
   Eigen::MatrixXd M(P, P);
   for (int i = 0; i < P; ++i)
     M.row(i) = pose_.normal(0, i) * ax.row(i) + pose_.normal(1, i) * ay.row(i) +

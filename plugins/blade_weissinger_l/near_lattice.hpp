@@ -30,7 +30,9 @@
 // motion + induced by all rings), ĉ the chord (LE→TE) and n̂ the upper normal, the section sees
 //   q_i = V_i·n̂_i + Γ_i/(π c_i),  V_t = V_i·ĉ_i,  U_i = (q_i² + V_t²)^½,  α_i = atan2(q_i, V_t),
 // i.e. the velocity with the 2-D self-induction of its own bound vortex at the 3/4 chord,
-// −Γ/(πc) n̂, removed. Thin-airfoil tangency (V_i·n̂_i = 0) is then exactly Γ = ½ U c · 2π sin α.
+// −Γ/(πc) n̂, removed. (Option quarter_chord: collocation on the bound vortex, where the own
+// bound segment induces nothing; its 2-D term is then added to the matrix, so that q_i is the
+// velocity of all the other vorticity at c/4: Prandtl's lifting line, see LatticeOptions.) Thin-airfoil tangency (V_i·n̂_i = 0) is then exactly Γ = ½ U c · 2π sin α.
 // For a tabulated section we require Γ_i = ½ U_i c_i C_l(α_i, M_i) by solving the Weissinger
 // system with a modified right-hand side ("decambering", Mukherjee & Gopalarathnam 2006, J. Aircraft
 // 43:1370; the same idea as the modified boundary condition of the reference study §2.7):
@@ -108,6 +110,15 @@ struct LatticeOptions {
   double tolerance = 1e-6;            ///< on max|Γ − ½UcC_l| / max(max|Γ|, ε)
   double relaxation = 1.0;            ///< initial ω
   bool convect = true;                ///< wake lines move with the onset they were shed in
+  /// Collocation on the bound vortex (c/4) instead of 3/4 c: Prandtl's lifting line. The own
+  /// bound vortex then induces nothing at its point, so its 2-D value at 3/4 c, −Γ/(πc) n̂, is
+  /// added to the influence matrix: the section still obeys Γ = ½ U c C_l(α), with α from the
+  /// velocity of the trailed and shed vorticity at the quarter chord (the discrete Prandtl
+  /// lifting line, e.g. Phillips & Snyder 2000, J. Aircraft 37:662). Callers place
+  /// SurfacePose::colloc accordingly (colloc_fraction()).
+  bool quarter_chord = false;
+  /// Chordwise position of the collocation point behind the bound vortex, over the chord.
+  double colloc_fraction() const { return quarter_chord ? 0.0 : 0.5; }
 };
 
 /// Per-panel results of one solve.

@@ -32,16 +32,19 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   const SectionFunction thin = thin_airfoil_section();
   if (FILE* f = std::fopen((dir + "/wing_aspect_ratio.csv").c_str(), "w")) {
-    std::fprintf(f, "AR,CLa_weissinger_elliptic,CLa_prandtl,CLa_helmbold,CLa_weissinger_swept45\n");
+    std::fprintf(f, "AR,CLa_weissinger_elliptic,CLa_prandtl,CLa_helmbold,CLa_weissinger_swept45,"
+                    "CLa_quarter_chord_elliptic\n");
+    LatticeOptions qc;
+    qc.quarter_chord = true;
     for (double ar : {2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 48.0}) {
       WingGeometry s;
       s.span = 12.0;
       s.root_chord = 12.0 / ar;
       s.sweep = deg2rad(45.0);
       s.panels = 80;
-      std::fprintf(f, "%g,%.6f,%.6f,%.6f,%.6f\n", ar, WeissingerWing(elliptic(ar, 160)).lift_slope(thin),
+      std::fprintf(f, "%g,%.6f,%.6f,%.6f,%.6f,%.6f\n", ar, WeissingerWing(elliptic(ar, 160)).lift_slope(thin),
                    2 * kPi * ar / (ar + 2), 2 * kPi * ar / (2 + std::sqrt(ar * ar + 4)),
-                   WeissingerWing(s).lift_slope(thin));
+                   WeissingerWing(s).lift_slope(thin), WeissingerWing(elliptic(ar, 160), qc).lift_slope(thin));
     }
     std::fclose(f);
   }

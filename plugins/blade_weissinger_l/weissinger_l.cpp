@@ -27,6 +27,12 @@ ParamSchema WeissingerL::schema() {
                           "open: drop it (use with uniform_inflow, which ignores released vorticity "
                           "and stands for the far wake)")
       .one_of({"closed", "open"});
+  s.optional<std::string>("collocation", "three_quarter_chord",
+                          "three_quarter_chord: Weissinger-L, flow tangency at 3/4 chord (a "
+                          "lifting-surface correction of order 1/AR^2); quarter_chord: Prandtl's "
+                          "lifting line, the angle of attack from the velocity at the bound vortex "
+                          "(as DUST and OLAF lifting lines)")
+      .one_of({"three_quarter_chord", "quarter_chord"});
   s.optional<double>("core_radius", 0.01,
                      "Vatistas (n = 2) core radius of all lattice segments, over the mean chord; keep "
                      "it below half the narrowest panel width or the discrete tip loss is smeared", "-")
@@ -57,6 +63,7 @@ WeissingerL::WeissingerL(const Params& p, const Services& s)
       near_wake_(p.get<double>("near_wake_deg")),
       closure_(p.get<std::string>("near_wake_closure") == "open" ? wl::Closure::Open
                                                                  : wl::Closure::Closed),
+      quarter_chord_(p.get<std::string>("collocation") == "quarter_chord"),
       core_(p.get<double>("core_radius")),
       thin_(p.get<std::string>("section") == "thin_airfoil"),
       cd0_(p.get<double>("cd0")),
@@ -121,7 +128,7 @@ wl::SurfacePose WeissingerL::pose_at(double psi0, const RotorState& state) const
       p.normal.col(i) = std::cos(t) * e3 - std::sin(t) * th;
       p.chord(i) = rotor_.chord(rc);
       p.width(i) = r_[j + 1] - r_[j];
-      p.colloc.col(i) = rotor_.hub + rc * rh + 0.5 * p.chord(i) * ch;
+      p.colloc.col(i) = rotor_.hub + rc * rh + (quarter_chord_ ? 0.0 : 0.5) * p.chord(i) * ch;
       p.motion.col(i) = w.cross(Vec3(p.colloc.col(i)) - rotor_.hub);
     }
   }
@@ -140,6 +147,7 @@ void WeissingerL::set_kinematics(const SubStep& s, const RotorState& state) {
     o.max_iterations = max_iterations_;
     o.tolerance = tolerance_;
     o.convect = convect_;
+    o.quarter_chord = quarter_chord_;
     lattice_ = std::make_unique<wl::NearLattice>(o);
     // Row 0's far side: where the trailing edge was one sub-step earlier.
     const wl::SurfacePose before = pose_at(state.psi - rotor_.omega * s.dt, state);

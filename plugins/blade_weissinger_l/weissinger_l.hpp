@@ -18,6 +18,10 @@
 // stands for the far wake while the kept lattice supplies the tip and root vortices' near field
 // (the tip loss); a closing vortex 20–30° behind the blade would otherwise induce a spurious upwash
 // of order Γ/(π r Δψ) on it. Released elements are emitted in both cases.
+// Option `collocation: quarter_chord`: α from the velocity at the bound vortex instead (Prandtl's
+// lifting line, as the DUST and OLAF lifting lines; the own bound vortex counted by its 2-D value,
+// near_lattice.hpp). It converges to Prandtl's C_Lα = 2πAR/(AR+2) on an elliptic wing, where the
+// 3/4-chord condition converges to Weissinger's lower, lifting-surface-like value.
 // Section coupling: Γ = ½ U c C_l(α, M) with α and U from the 3/4-chord velocity minus the 2-D
 // self-induction, solved by Newton on a decambering right-hand side (near_lattice.hpp). C_l, C_d,
 // C_m come from the rotor's airfoil table (360°, Prandtl–Glauert for single-Mach tables, stall and
@@ -66,6 +70,7 @@ class WeissingerL final : public rotorlab::LiftingSurface {
   std::string spacing_ = "cosine";
   double near_wake_ = 0.5;          // [rad] of azimuth
   rotorlab::wl::Closure closure_ = rotorlab::wl::Closure::Closed;
+  bool quarter_chord_ = false;      // collocation: quarter_chord (Prandtl's lifting line)
   double core_ = 0.01;              // over the mean chord
   bool thin_ = false;
   double cd0_ = 0.0;

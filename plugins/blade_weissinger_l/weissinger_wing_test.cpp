@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <vector>
 
 namespace rotorlab::wl {
 namespace {
@@ -25,9 +26,9 @@ WingGeometry elliptic_wing(double ar, int panels) {
 // measured) 5.248 /rad at AR 12 = −2.6 % from Prandtl's 5.386, −1.4 % from Helmbold's
 // 2πA/(2 + (A² + 4)^½) = 5.323; −0.8 % at AR 24, −0.2 % at AR 48. The deficit falls faster than
 // 1/AR, i.e. the method converges to Prandtl's line as AR → ∞, which is what is asserted:
-// AR 12 within 3 % of Prandtl (the issue asked 2 %, which mixes the two theories: see
-// docs/weissinger_l.md) and within 2 % of Helmbold; AR 48 within 0.5 % of Prandtl.
-TEST(WeissingerWing, EllipticWingConvergesToPrandtlLiftingLine) {
+// AR 12 within 3 % of Prandtl and within 2 % of Helmbold; AR 48 within 0.5 % of Prandtl. (Issue 3's
+// "within 2 % of Prandtl at AR 12" is the lifting-line limit: the quarter-chord test below.)
+TEST(WeissingerWing, ThreeQuarterChordEllipticWingApproachesPrandtlAsAspectRatioGrows) {
   const WeissingerWing wing(elliptic_wing(12.0, 160));
   EXPECT_NEAR(wing.geometry().aspect_ratio(), 12.0, 1e-12);
   const double cla = wing.lift_slope(thin_airfoil_section());
@@ -39,6 +40,32 @@ TEST(WeissingerWing, EllipticWingConvergesToPrandtlLiftingLine) {
   EXPECT_LT(cla, prandtl);  // lifting-surface side
   const double cla48 = WeissingerWing(elliptic_wing(48.0, 160)).lift_slope(thin_airfoil_section());
   EXPECT_NEAR(cla48 / (2.0 * kPi * 48.0 / 50.0), 1.0, 0.005) << cla48;
+}
+
+// The same lattice with `collocation: quarter_chord` (LatticeOptions::quarter_chord) is Prandtl's
+// lifting line discretised: the angle of attack is taken at the bound vortex, where only the
+// trailed vorticity induces a downwash, so the elliptic wing must converge to 2π AR/(AR + 2) itself.
+// Measured at AR 12 (cosine panels 20, 40, 80, 160, 320): C_Lα/Prandtl − 1 = +1.01, +0.47, +0.23,
+// +0.11, +0.05 %: first order, and the Richardson value 2·C(320) − C(160) is 5.3854 against 5.3856.
+// Asserted: the issue-3 gate (within 2 % at AR 12) already at 40 panels; errors halving per doubling
+// (ratio ≥ 1.8; first-order discretisation of the trailed sheet); the extrapolated value within
+// 0.05 % (ten times the measured 0.004 %); elliptic loading's induced drag C_L²/(π AR) within 2 %
+// (measured −0.9 % at 160 panels, the forces being tilted by the discrete downwash at the line).
+TEST(WeissingerWing, QuarterChordCollocationConvergesToPrandtlLiftingLine) {
+  LatticeOptions o;
+  o.quarter_chord = true;
+  const double prandtl = 2.0 * kPi * 12.0 / 14.0;  // 5.386 /rad
+  std::vector<double> c;
+  for (int n : {40, 80, 160, 320})
+    c.push_back(WeissingerWing(elliptic_wing(12.0, n), o).lift_slope(thin_airfoil_section()));
+  EXPECT_NEAR(c[0] / prandtl, 1.0, 0.02) << c[0];
+  for (int k = 0; k + 2 < 4; ++k)
+    EXPECT_GT((c[k] - prandtl) / (c[k + 1] - prandtl), 1.8) << c[k] << " " << c[k + 1];
+  EXPECT_NEAR((2.0 * c[3] - c[2]) / prandtl, 1.0, 5e-4) << c[2] << " " << c[3];
+  const WeissingerWing wing(elliptic_wing(12.0, 160), o);
+  const WingResult r = wing.solve_steady(deg2rad(4.0), 10.0, thin_airfoil_section());
+  const double cdi = r.cl * r.cl / (kPi * 12.0);
+  EXPECT_NEAR(r.cdi / cdi, 1.0, 0.02) << "CL " << r.cl << " CDi " << r.cdi << " vs " << cdi;
 }
 
 // Against lifting-SURFACE theory, the class Weissinger's method belongs to: Krienes (1941, "The

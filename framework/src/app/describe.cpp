@@ -92,13 +92,16 @@ std::string describe_schema(const std::string& title, const std::string& subtitl
     return os.str();
   }
   os << title << " — " << subtitle << "\n" << schema.summary() << "\n\n";
-  std::size_t w = 4;
-  for (const auto& s : schema.specs()) w = std::max(w, s.name.size());
+  std::size_t w = 4, wd = 12;  // column widths: key, default (+2 spaces each)
+  for (const auto& s : schema.specs()) {
+    w = std::max(w, s.name.size());
+    wd = std::max(wd, deflt(s).size());
+  }
   os << std::left << std::setw(static_cast<int>(w) + 2) << "key" << std::setw(16) << "type"
-     << std::setw(10) << "unit" << std::setw(14) << "default" << "description\n";
+     << std::setw(10) << "unit" << std::setw(static_cast<int>(wd) + 2) << "default" << "description\n";
   for (const auto& s : schema.specs()) {
     os << std::left << std::setw(static_cast<int>(w) + 2) << s.name << std::setw(16) << to_string(s.type)
-       << std::setw(10) << s.unit << std::setw(14) << deflt(s) << s.doc;
+       << std::setw(10) << s.unit << std::setw(static_cast<int>(wd) + 2) << deflt(s) << s.doc;
     const std::string c = constraint(s);
     if (!c.empty()) os << " (" << c << ")";
     os << "\n";
