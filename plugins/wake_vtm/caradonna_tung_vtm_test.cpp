@@ -5,13 +5,67 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
 const std::string kCase = std::string(ROTORLAB_SOURCE_DIR) + "/configs/validation/caradonna_tung_hover_vtm.yaml";
+constexpr double kR = 1.143, kPi = 3.14159265358979323846;
+
+struct Cells {
+  double h = 0.0;
+  std::vector<double> x, y, z, w;  // centre [m], |omega| [1/s]
+};
+
+Cells read_cells(const std::string& path) {
+  Cells c;
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);  // "# vtm wake cells ..., h = H m"
+  c.h = std::stod(line.substr(line.find("h =") + 3));
+  std::getline(f, line);  // header
+  while (std::getline(f, line)) {
+    std::istringstream is(line);
+    double v[6];
+    char comma;
+    is >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3] >> comma >> v[4] >> comma >> v[5];
+    c.x.push_back(v[0]); c.y.push_back(v[1]); c.z.push_back(v[2]);
+    c.w.push_back(std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]));
+  }
+  return c;
+}
+
+/// First-passage tip vortex of age `age_deg` behind a blade at azimuth `blade_deg` (rotor at the
+/// origin, anticlockwise about +z): in the cells within 0.75 h of the vertical half-plane at
+/// azimuth blade − age, with r/R in 0.75…1.02 and less than 0.2 R below the disk, the strongest
+/// cell, refined to the |omega|-weighted centroid of the cells above half of it within 1.6 h.
+/// Returns (depth below the disk / R, r / R). (tools/vtm_tip_vortex.py follows all passages.)
+std::pair<double, double> first_passage(const Cells& c, double blade_deg, double age_deg) {
+  const double plane = (blade_deg - age_deg) * kPi / 180.0, h = c.h;
+  std::vector<std::size_t> in;
+  for (std::size_t i = 0; i < c.w.size(); ++i) {
+    const double r = std::hypot(c.x[i], c.y[i]);
+    const double dphi = std::remainder(std::atan2(c.y[i], c.x[i]) - plane, 2.0 * kPi);
+    if (std::abs(dphi) * r < 0.75 * h && r > 0.75 * kR && r < 1.02 * kR && c.z[i] < 0.5 * h &&
+        c.z[i] > -0.2 * kR)
+      in.push_back(i);
+  }
+  if (in.empty()) return {NAN, NAN};
+  const std::size_t pk = *std::max_element(in.begin(), in.end(), [&](auto a, auto b) { return c.w[a] < c.w[b]; });
+  const double rp = std::hypot(c.x[pk], c.y[pk]), zp = c.z[pk];
+  double sw = 0.0, sr = 0.0, sz = 0.0;
+  for (std::size_t i : in) {
+    const double r = std::hypot(c.x[i], c.y[i]);
+    if (c.w[i] < 0.5 * c.w[pk] || std::abs(r - rp) > 1.6 * h || std::abs(c.z[i] - zp) > 1.6 * h) continue;
+    sw += c.w[i]; sr += c.w[i] * r; sz += c.w[i] * c.z[i];
+  }
+  return {-sz / sw / kR, sr / sw / kR};
+}
 }  // namespace
 
 // Measured, full case (60° near lattice, 5 revolutions, the last one averaged): C_T 0.004669
@@ -21,7 +75,16 @@ const std::string kCase = std::string(ROTORLAB_SOURCE_DIR) + "/configs/validatio
 // 5 % (the measurement's own scatter is ±2 %, data/README §1.2, plus the +1.6 % grid step);
 // C_L 15 % (h = R/16 puts under 1.5 cells across the chord at the tip, where the other blade's tip
 // vortex passes).
-TEST(CaradonnaTungVtm, Theta8ThrustAndSectionalLift) {
+//
+// The wake geometry against the measured tip-vortex trajectory (TM-81232 Fig. 9, curve fit of the
+// data, digitised ±0.01: shared/data/caradonna_tung_1981_fig9_wake_theta8_approx.csv) over the
+// first blade passage, from the same run's final VTM cells (both blades, the case is symmetric).
+// Measured in CI (4 revolutions, h = R/16): ages 100°, 150°, 180°: z/R 0.045, 0.084, 0.122 against
+// 0.030, 0.060, 0.085; r/R 0.946, 0.883, 0.879 against 0.945, 0.915, 0.905. Tolerance: one cell,
+// h = R/16 = 0.0625 R, in both, the resolution of a vortex a few cells across. A wake that did
+// not descend (z = 0) or descended twice as fast fails at 180°. (After the blade passage the VTM
+// vortex descends about 1.5 times faster than measured: docs/vtm.md.)
+TEST(CaradonnaTungVtm, Theta8ThrustSectionalLiftAndTipVortexTrajectory) {
   const RunOutput r = run_case(kCase);  // CI=true runs the case's quick: block (4 revolutions)
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const double ct = summary_value(r.dir, "rotor", "CT");
@@ -38,4 +101,22 @@ TEST(CaradonnaTungVtm, Theta8ThrustAndSectionalLift) {
     const double c = cl.at(s);
     EXPECT_NEAR(c / m, 1.0, band) << "r/R = " << s << ": C_L = " << c << " vs " << m;
   }
+  // The wake geometry, from the same run (one run serves both checks: ctest runs each test in its
+  // own process).
+  const Cells cells = read_cells(r.dir + "/wake/vtm_cells.csv");
+  ASSERT_GT(cells.w.size(), 1000u);
+  std::ifstream f(r.dir + "/loads.csv");
+  std::string line, last;
+  while (std::getline(f, line)) if (!line.empty()) last = line;
+  const double psi = std::stod(last.substr(last.find(',', last.find(',') + 1) + 1));  // psi_main_deg
+  const double tol = cells.h / kR;
+  const std::map<double, std::pair<double, double>> fig9 = {
+      {100.0, {0.030, 0.945}}, {150.0, {0.060, 0.915}}, {180.0, {0.085, 0.905}}};
+  for (const auto& [age, zr] : fig9)
+    for (double blade : {psi, psi + 180.0}) {
+      const auto [z, rr] = first_passage(cells, blade, age);
+      RecordProperty("z_" + std::to_string(static_cast<int>(age)), std::to_string(z));
+      EXPECT_NEAR(z, zr.first, tol) << "age " << age << " deg, blade at " << blade;
+      EXPECT_NEAR(rr, zr.second, tol) << "age " << age << " deg, blade at " << blade;
+    }
 }
