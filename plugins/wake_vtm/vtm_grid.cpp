@@ -47,11 +47,13 @@ void Grid::add(const Vec3& p, const Vec3& dw) {
 void Grid::deposit(const Vec3& a, const Vec3& b, double gamma) {
   const Vec3 s = b - a;
   if (s.squaredNorm() == 0.0 || gamma == 0.0) return;
-  // Parameters where the segment crosses cell faces.
+  // Parameters where the segment crosses cell faces (Cell) or the planes through the cell
+  // centres (AreaWeighted: each piece then lies within one 2×2×2 stencil).
+  const double shift = deposition_ == Deposition::AreaWeighted ? 0.5 : 0.0;
   std::vector<double> t{0.0, 1.0};
   for (int d = 0; d < 3; ++d) {
     if (s(d) == 0.0) continue;
-    const double x0 = (a(d) - origin_(d)) / h_, x1 = (b(d) - origin_(d)) / h_;
+    const double x0 = (a(d) - origin_(d)) / h_ - shift, x1 = (b(d) - origin_(d)) / h_ - shift;
     for (double f = std::floor(std::min(x0, x1)) + 1.0; f < std::max(x0, x1); f += 1.0)
       t.push_back((f - x0) / (x1 - x0));
   }
@@ -60,7 +62,27 @@ void Grid::deposit(const Vec3& a, const Vec3& b, double gamma) {
   for (std::size_t k = 0; k + 1 < t.size(); ++k) {
     const double dt = t[k + 1] - t[k];
     if (dt <= 0.0) continue;
-    add(a + 0.5 * (t[k] + t[k + 1]) * s, gamma * dt * inv_vol * s);
+    const Vec3 m = a + 0.5 * (t[k] + t[k + 1]) * s;
+    const Vec3 dw = gamma * dt * inv_vol * s;
+    if (deposition_ == Deposition::Cell) {
+      add(m, dw);
+      continue;
+    }
+    // Trilinear (cloud-in-cell) weights of the piece's midpoint on the 8 nearest cell centres:
+    // Σ weights = 1 and Σ weights · centre = m, so Σ ω h³ and Σ x ω h³ are both exact.
+    Eigen::Array3d f = (m - origin_).array() / h_ - 0.5;
+    const Eigen::Array3d i0 = f.floor();
+    f -= i0;
+    for (int c = 0; c < 8; ++c) {
+      double wgt = 1.0;
+      Vec3 x;
+      for (int d = 0; d < 3; ++d) {
+        const int o = (c >> d) & 1;
+        wgt *= o ? f(d) : 1.0 - f(d);
+        x(d) = origin_(d) + (i0(d) + o + 0.5) * h_;
+      }
+      if (wgt != 0.0) add(x, wgt * dw);
+    }
   }
 }
 

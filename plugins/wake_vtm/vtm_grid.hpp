@@ -11,7 +11,13 @@
 // Σ ω h³ is conserved to rounding. Sweeps alternate X Y Z / Z Y X (Strang 1968).
 // Vortex segments (the blades' released shed and trailed vorticity) are deposited exactly: a segment
 // a→b of circulation Γ is cut at the cell faces and each piece ℓ adds Γ ℓ / h³ to its cell, so that
-// Σ ω h³ = Γ (b − a) (shared/design/vtm.md §3.2).
+// Σ ω h³ = Γ (b − a) (shared/design/vtm.md §3.2). That moves each piece's vorticity to its cell
+// centre, up to h/2: a tip vortex released 0.01 R below the rotor plane lands at h/2 = 0.031 R at
+// h = R/16. Deposition::AreaWeighted (`deposition: area_weighted`) instead spreads each piece
+// (cut at the planes through the cell centres) on the 8 nearest cells with the trilinear
+// ("cloud-in-cell", Hockney & Eastwood 1988 §5-2; the area weighting of vortex-in-cell methods,
+// Christiansen 1973) weights of its midpoint, which keeps both Σ ω h³ and the first moment
+// Σ x ω h³ exact: the released vorticity stays where the blade left it.
 // Adaptation: every block whose max|ω| exceeds eps_on · max|ω|_global gets its 26 neighbours
 // (vorticity moves at most one cell per sweep, so it never leaves the allocated cells); a block is
 // deleted after 4 consecutive adaptations below eps_off · max|ω|_global with no neighbour above
@@ -43,16 +49,20 @@ struct Block {
   bool vortical(int c) const { return w[0][c] != 0.0 || w[1][c] != 0.0 || w[2][c] != 0.0; }
 };
 
+enum class Deposition { Cell, AreaWeighted };
+
 class Grid {
  public:
   Grid(double h, const Vec3& origin) : h_(h), origin_(origin) {}
+  void set_deposition(Deposition d) { deposition_ = d; }
   double h() const { return h_; }
   std::size_t blocks() const { return blocks_.size(); }
   std::size_t cells() const { return blocks_.size() * kB3; }
   const std::vector<Block>& block_list() const { return blocks_; }
   std::vector<Block>& block_list() { return blocks_; }
 
-  /// Adds Γ (b − a) / h³ to the cells the segment crosses, piece by piece.
+  /// Adds Γ (b − a) / h³ to the cells the segment crosses, piece by piece (Cell), or spread
+  /// trilinearly from each piece's midpoint (AreaWeighted).
   void deposit(const Vec3& a, const Vec3& b, double gamma);
   /// Adds the vector dw [1/s] to the cell containing p.
   void add(const Vec3& p, const Vec3& dw);
@@ -86,6 +96,7 @@ class Grid {
   void cell_of(const Vec3& p, long I[3]) const;
 
   double h_;
+  Deposition deposition_ = Deposition::Cell;
   Vec3 origin_;
   std::vector<Block> blocks_;
   std::unordered_map<std::uint64_t, int> index_;

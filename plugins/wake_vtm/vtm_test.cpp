@@ -8,10 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <map>
 #include <random>
+#include <vector>
 
 using namespace rotorlab;
 
@@ -122,6 +124,44 @@ TEST(VtmGrid, DepositionIsExactForTheVorticityVector) {
     expect += gam * (b - a);
   }
   EXPECT_LT((g.total() - expect).norm(), 1e-12 * expect.norm());
+}
+
+// Area-weighted deposition keeps Σ ω h³ and also the first moment Σ x_c ⊗ ω_c h³ = Σ Γ ∫ x ⊗ dl
+// (= Γ ½(a + b) ⊗ (b − a) per segment): the vorticity stays centred where it was released. The
+// cell deposition moves each piece to its cell centre, so its first moment is off by up to
+// h/2 · |Σ Γ (b − a)|; measured below as a check that the test can tell the two apart.
+TEST(VtmGrid, AreaWeightedDepositionKeepsTheVorticityCentroid) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::array<Vec3, 2>> seg;
+  std::vector<double> gam;
+  for (int k = 0; k < 200; ++k) {
+    const Vec3 a(u(rng), u(rng), u(rng));
+    seg.push_back({a, a + 0.3 * Vec3(u(rng), u(rng), u(rng))});
+    gam.push_back(u(rng));
+  }
+  Eigen::Matrix3d expect = Eigen::Matrix3d::Zero();
+  Vec3 total = Vec3::Zero();
+  for (std::size_t k = 0; k < seg.size(); ++k) {
+    expect += gam[k] * 0.5 * (seg[k][0] + seg[k][1]) * (seg[k][1] - seg[k][0]).transpose();
+    total += gam[k] * (seg[k][1] - seg[k][0]);
+  }
+  const auto moment = [&](vtm::Deposition d) {
+    vtm::Grid g(0.1, Vec3(0.013, -0.02, 0.007));
+    g.set_deposition(d);
+    for (std::size_t k = 0; k < seg.size(); ++k) g.deposit(seg[k][0], seg[k][1], gam[k]);
+    EXPECT_LT((g.total() - total).norm(), 1e-12 * total.norm());
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    const double vol = std::pow(g.h(), 3);
+    for (const auto& b : g.block_list())
+      for (int c = 0; c < vtm::kB3; ++c)
+        m += g.centre(b, c) * Vec3(b.w[0][c], b.w[1][c], b.w[2][c]).transpose() * vol;
+    return (m - expect).norm() / expect.norm();
+  };
+  const double aw = moment(vtm::Deposition::AreaWeighted), cell = moment(vtm::Deposition::Cell);
+  std::printf("first-moment error: area_weighted %.2e, cell %.2e\n", aw, cell);
+  EXPECT_LT(aw, 1e-12);
+  EXPECT_GT(cell, 1e-3);
 }
 
 namespace {

@@ -22,6 +22,12 @@ ParamSchema VorticityTransportWake::schema() {
                      "keep it", "-").range(0.05, 1.0);
   s.optional<std::string>("limiter", "superbee", "WAF flux limiter")
       .one_of({"superbee", "van_leer", "minmod", "upwind", "lax_wendroff"});
+  s.optional<std::string>("deposition", "cell",
+                          "How released vortex segments enter the cells: area_weighted (trilinear "
+                          "weights of each piece on the 8 nearest cells: circulation and its centroid "
+                          "exact) or cell (each piece into the cell containing it: circulation exact, "
+                          "moved up to h/2)")
+      .one_of({"area_weighted", "cell"});
   s.optional<double>("activation", 1e-5, "Blocks above this fraction of max|omega| get neighbours", "-")
       .range(0.0, 1.0);
   s.optional<double>("deletion", 1e-6, "Blocks below this fraction of max|omega| (4 adaptations, no "
@@ -45,7 +51,9 @@ VorticityTransportWake::VorticityTransportWake(const Params& p, const Services& 
       max_distance_r_(p.get<double>("max_distance_radii")),
       tolerance_(p.get<double>("fast_tolerance")),
       max_cells_(p.get<int>("max_cells")),
-      limiter_(vtm::limiter_from(p.get<std::string>("limiter"))) {
+      limiter_(vtm::limiter_from(p.get<std::string>("limiter"))),
+      deposition_(p.get<std::string>("deposition") == "cell" ? vtm::Deposition::Cell
+                                                            : vtm::Deposition::AreaWeighted) {
   if (eps_off_ > eps_on_) p.fail("deletion", "must not exceed activation (" + std::to_string(eps_on_) + ")");
 }
 
@@ -58,6 +66,7 @@ void VorticityTransportWake::initialize(const Scene& scene) {
   max_distance_ = max_distance_r_ * R;
   // Cell faces through the reference point, so that a symmetric configuration stays symmetric.
   grid_ = std::make_unique<vtm::Grid>(h_, centre_);
+  grid_->set_deposition(deposition_);
   invalidate();
 }
 

@@ -11,7 +11,8 @@
 // fast multipole method (rotorlab/fast_summation.hpp), plus everything else: freestream, the blades'
 // bound vortices and near lattices, bodies (Scene::external_velocity).
 // Source S: the shed and trailed vortex segments the blade models release each wake step are
-// deposited exactly into the cells (Σ ω h³ = Σ Γ ℓ).
+// deposited exactly into the cells (Σ ω h³ = Σ Γ ℓ; with `deposition: area_weighted` also the first
+// moment Σ x ω h³, vtm_grid.hpp).
 // Time step: the kernel's wake step Δt is split into n sub-cycles so that the Courant number of every
 // sweep stays ≤ cfl; the velocity is recomputed at each sub-cycle (first order in time, as the VTM:
 // "at the beginning of each timestep"). Sweeps alternate X Y Z / Z Y X.
@@ -70,6 +71,7 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   double tolerance_ = 1e-4;
   long max_cells_ = 0;
   rotorlab::vtm::Limiter limiter_ = rotorlab::vtm::Limiter::Superbee;
+  rotorlab::vtm::Deposition deposition_ = rotorlab::vtm::Deposition::Cell;
   rotorlab::Vec3 centre_ = rotorlab::Vec3::Zero();
   std::unique_ptr<rotorlab::vtm::Grid> grid_;
   // The cells' Biot–Savart sum, built from the current ω when first needed (fmm_current_).
