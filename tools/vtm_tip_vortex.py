@@ -11,7 +11,7 @@ can show two). Points more than 1.5 h from the running median of 7 ages are drop
 bins. Printed: CSV psi_w_deg, z_over_R (positive below the disk), r_over_R, omega (peak bin mean
 |omega|, 1/s), averaged over the blades, for ages from --start to --end.
 
-usage: vtm_tip_vortex.py RUN_DIR... [--plot PNG --label L ...] [--radius R] [--blades N] [--start DEG]
+usage: vtm_tip_vortex.py RUN_DIR... [--plot PNG --label L ... --measured CSV] [--radius R] [--blades N] [--start DEG]
        [--end DEG] [--floor F] [--rmin X] [--rmax X]
 """
 import argparse
@@ -97,16 +97,19 @@ def plot(runs, labels, a, png):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    here = os.path.dirname(os.path.abspath(__file__))
-    meas = os.path.join(here, "..", "..", "shared", "data", "caradonna_tung_1981_fig9_wake_theta8_approx.csv")
-    m = np.loadtxt(meas, delimiter=",", comments="#", skiprows=4)
+    m = None
+    if os.path.isfile(a.measured):
+        m = np.loadtxt(a.measured, delimiter=",", comments="#", skiprows=4)
+    else:
+        print("vtm_tip_vortex: no measurement at %s (--measured), plotting the runs only" % a.measured)
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.8))
     for run, lab in zip(runs, labels):
         t = np.array(track(run, a))
         ax[0].plot(t[:, 0], t[:, 1], ".-", ms=3, label=lab)
         ax[1].plot(t[:, 0], t[:, 2], ".-", ms=3, label=lab)
     for k, col in ((0, 1), (1, 2)):
-        ax[k].plot(m[:, 0], m[:, col], "ko", label="measured fit, TM-81232 Fig. 9 (+-0.01)")
+        if m is not None:
+            ax[k].plot(m[:, 0], m[:, col], "ko", label="measured fit, TM-81232 Fig. 9 (+-0.01)")
         ax[k].set_xlabel("wake age [deg]")
         ax[k].grid(alpha=0.3)
     ax[0].set_ylabel("z/R below the disk")
@@ -122,6 +125,10 @@ def main():
     ap.add_argument("run", nargs="+")
     ap.add_argument("--label", action="append", help="legend label per run (with --plot)")
     ap.add_argument("--plot", help="write a PNG of z/R and r/R against age, with the measurement")
+    here = os.path.dirname(os.path.abspath(__file__))
+    ap.add_argument("--measured", default=os.path.join(here, "..", "..", "shared", "data",
+                                                       "caradonna_tung_1981_fig9_wake_theta8_approx.csv"),
+                    help="the measured trajectory CSV (default: ../shared/data next to the repository)")
     ap.add_argument("--radius", type=float, default=1.143)
     ap.add_argument("--blades", type=int, default=2)
     ap.add_argument("--start", type=float, default=70.0)
