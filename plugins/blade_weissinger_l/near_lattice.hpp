@@ -32,7 +32,8 @@
 // i.e. the velocity with the 2-D self-induction of its own bound vortex at the 3/4 chord,
 // −Γ/(πc) n̂, removed. (Option quarter_chord: collocation on the bound vortex, where the own
 // bound segment induces nothing; its 2-D term is then added to the matrix, so that q_i is the
-// velocity of all the other vorticity at c/4: Prandtl's lifting line, see LatticeOptions.) Thin-airfoil tangency (V_i·n̂_i = 0) is then exactly Γ = ½ U c · 2π sin α.
+// velocity of all the other vorticity at c/4: Prandtl's lifting line, see LatticeOptions.)
+// Thin-airfoil tangency (V_i·n̂_i = 0) is then exactly Γ = ½ U c · 2π sin α.
 // For a tabulated section we require Γ_i = ½ U_i c_i C_l(α_i, M_i) by solving the Weissinger
 // system with a modified right-hand side ("decambering", Mukherjee & Gopalarathnam 2006, J. Aircraft
 // 43:1370; the same idea as the modified boundary condition of the reference study §2.7):
@@ -117,9 +118,11 @@ struct LatticeOptions {
   /// lifting line, e.g. Phillips & Snyder 2000, J. Aircraft 37:662). Callers place
   /// SurfacePose::colloc accordingly (colloc_fraction()).
   bool quarter_chord = false;
-  /// Chordwise position of the collocation point behind the bound vortex, over the chord.
-  double colloc_fraction() const { return quarter_chord ? 0.0 : 0.5; }
 };
+
+/// Chordwise distance of the collocation point behind the bound vortex, over the chord: 1/2
+/// (3/4-chord tangency) or 0 (LatticeOptions::quarter_chord).
+inline double colloc_fraction(bool quarter_chord) { return quarter_chord ? 0.0 : 0.5; }
 
 /// Per-panel results of one solve.
 struct SectionState {

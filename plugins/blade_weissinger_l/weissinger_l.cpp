@@ -128,7 +128,7 @@ wl::SurfacePose WeissingerL::pose_at(double psi0, const RotorState& state) const
       p.normal.col(i) = std::cos(t) * e3 - std::sin(t) * th;
       p.chord(i) = rotor_.chord(rc);
       p.width(i) = r_[j + 1] - r_[j];
-      p.colloc.col(i) = rotor_.hub + rc * rh + (quarter_chord_ ? 0.0 : 0.5) * p.chord(i) * ch;
+      p.colloc.col(i) = rotor_.hub + rc * rh + wl::colloc_fraction(quarter_chord_) * p.chord(i) * ch;
       p.motion.col(i) = w.cross(Vec3(p.colloc.col(i)) - rotor_.hub);
     }
   }

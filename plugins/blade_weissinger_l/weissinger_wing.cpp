@@ -69,7 +69,7 @@ WeissingerWing::WeissingerWing(WingGeometry g, LatticeOptions o) : g_(std::move(
     p.normal.col(j) = nn;
     p.chord(j) = g_.chord(ym);
     p.width(j) = std::abs(s.dot(nn.cross(ch)));
-    p.colloc.col(j) = 0.5 * (p.bound.col(j) + p.bound.col(j + 1)) + opt_.colloc_fraction() * p.chord(j) * ch;
+    p.colloc.col(j) = 0.5 * (p.bound.col(j) + p.bound.col(j + 1)) + colloc_fraction(opt_.quarter_chord) * p.chord(j) * ch;
   }
   for (int k = 0; k <= N; ++k) {
     const int j = std::min(k, N - 1);

@@ -3,6 +3,8 @@
 // Measured C_T = 0.00459 and sectional C_L at five stations (shared/data/README.md §1.2–1.3).
 #include "integration/run_case.hpp"
 
+#include <rotorlab/conventions.hpp>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,7 +17,7 @@
 
 namespace {
 const std::string kCase = std::string(ROTORLAB_SOURCE_DIR) + "/configs/validation/caradonna_tung_hover_vtm.yaml";
-constexpr double kR = 1.143, kPi = 3.14159265358979323846;
+using rotorlab::deg2rad;
 
 struct Cells {
   double h = 0.0;
@@ -44,15 +46,16 @@ Cells read_cells(const std::string& path) {
 /// origin, anticlockwise about +z): in the cells within 0.75 h of the vertical half-plane at
 /// azimuth blade − age, with r/R in 0.75…1.02 and less than 0.2 R below the disk, the strongest
 /// cell, refined to the |omega|-weighted centroid of the cells above half of it within 1.6 h.
-/// Returns (depth below the disk / R, r / R). (tools/vtm_tip_vortex.py follows all passages.)
-std::pair<double, double> first_passage(const Cells& c, double blade_deg, double age_deg) {
-  const double plane = (blade_deg - age_deg) * kPi / 180.0, h = c.h;
+/// Returns (depth below the disk / R, r / R), R the rotor radius. (tools/vtm_tip_vortex.py follows
+/// all passages.)
+std::pair<double, double> first_passage(const Cells& c, double R, double blade_deg, double age_deg) {
+  const double plane = deg2rad(blade_deg - age_deg), h = c.h;
   std::vector<std::size_t> in;
   for (std::size_t i = 0; i < c.w.size(); ++i) {
     const double r = std::hypot(c.x[i], c.y[i]);
-    const double dphi = std::remainder(std::atan2(c.y[i], c.x[i]) - plane, 2.0 * kPi);
-    if (std::abs(dphi) * r < 0.75 * h && r > 0.75 * kR && r < 1.02 * kR && c.z[i] < 0.5 * h &&
-        c.z[i] > -0.2 * kR)
+    const double dphi = std::remainder(std::atan2(c.y[i], c.x[i]) - plane, 2.0 * rotorlab::kPi);
+    if (std::abs(dphi) * r < 0.75 * h && r > 0.75 * R && r < 1.02 * R && c.z[i] < 0.5 * h &&
+        c.z[i] > -0.2 * R)
       in.push_back(i);
   }
   if (in.empty()) return {NAN, NAN};
@@ -64,7 +67,7 @@ std::pair<double, double> first_passage(const Cells& c, double blade_deg, double
     if (c.w[i] < 0.5 * c.w[pk] || std::abs(r - rp) > 1.6 * h || std::abs(c.z[i] - zp) > 1.6 * h) continue;
     sw += c.w[i]; sr += c.w[i] * r; sz += c.w[i] * c.z[i];
   }
-  return {-sz / sw / kR, sr / sw / kR};
+  return {-sz / sw / R, sr / sw / R};
 }
 }  // namespace
 
@@ -109,12 +112,13 @@ TEST(CaradonnaTungVtm, Theta8ThrustSectionalLiftAndTipVortexTrajectory) {
   std::string line, last;
   while (std::getline(f, line)) if (!line.empty()) last = line;
   const double psi = std::stod(last.substr(last.find(',', last.find(',') + 1) + 1));  // psi_main_deg
-  const double tol = cells.h / kR;
+  const double R = summary_value(r.dir, "basis", "radius");
+  const double tol = cells.h / R;
   const std::map<double, std::pair<double, double>> fig9 = {
       {100.0, {0.030, 0.945}}, {150.0, {0.060, 0.915}}, {180.0, {0.085, 0.905}}};
   for (const auto& [age, zr] : fig9)
     for (double blade : {psi, psi + 180.0}) {
-      const auto [z, rr] = first_passage(cells, blade, age);
+      const auto [z, rr] = first_passage(cells, R, blade, age);
       RecordProperty("z_" + std::to_string(static_cast<int>(age)), std::to_string(z));
       EXPECT_NEAR(z, zr.first, tol) << "age " << age << " deg, blade at " << blade;
       EXPECT_NEAR(rr, zr.second, tol) << "age " << age << " deg, blade at " << blade;
