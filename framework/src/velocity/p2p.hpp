@@ -117,6 +117,19 @@ inline void p2p_particles(const ParticleSoA& s, const SourceRange* ranges, int n
 /// A target cell's near-field particles gathered in single precision, positions relative to the
 /// target cell's centre (so the float coordinates carry the local separation to ~6e-8 of the cell
 /// size, not of the domain). Padded to a multiple of 16 with zero-strength, unit-core particles.
+#if defined(__AVX512F__)
+/// ρ^{−3} in single precision from y = rsqrt14(ρ²) (|e| ≤ 2^−14) and one Newton step taken on ρ^{−3}
+/// itself: y³ (5/2 − 3/2 ρ² y²) = ρ^{−3} (1 − 7.5 e² + O(e³)), relative error ≤ 2.8e-8, below float
+/// rounding, in five operations (a Newton step on 1/ρ and the cube take six). 0 where ρ² = 0 (the
+/// singular self term).
+inline __m512 rsqrt_cubed(__m512 r2, __m512 zero, __m512 c15, __m512 c25) {
+  const __m512 y = _mm512_rsqrt14_ps(r2);
+  const __m512 y2 = _mm512_mul_ps(y, y);
+  const __m512 h = _mm512_fnmadd_ps(c15, _mm512_mul_ps(r2, y2), c25);
+  return _mm512_maskz_mul_ps(_mm512_cmp_ps_mask(r2, zero, _CMP_GT_OQ), _mm512_mul_ps(y2, y), h);
+}
+#endif
+
 struct NearBufferF32 {
   HugeVector<float> x, y, z, ax, ay, az, d2;  // 64-byte aligned
   int n = 0;  ///< padded length
@@ -177,14 +190,14 @@ struct NearBufferF32 {
 };
 
 /// u += velocity at (X, Y, Z) (relative to the buffer's centre) of the particles in b, in single
-/// precision: 1/ρ from rsqrt14 and one Newton step (relative error ~1e-8, below float rounding);
+/// precision: ρ^{−3} from rsqrt14 and one Newton step (rsqrt_cubed: relative error ≤ 2.8e-8);
 /// sums are carried in float over blocks of 512 sources and then added in double, so the rounding of
 /// a near field of K sources stays at ~1e-7 relative rather than growing with K.
 inline void p2p_particles_f32(const NearBufferF32& b, float X, float Y, float Z, double* u) {
   double ux = 0.0, uy = 0.0, uz = 0.0;
 #if defined(__AVX512F__)
   const __m512 vx = _mm512_set1_ps(X), vy = _mm512_set1_ps(Y), vz = _mm512_set1_ps(Z);
-  const __m512 half = _mm512_set1_ps(0.5f), three_halves = _mm512_set1_ps(1.5f);
+  const __m512 c15 = _mm512_set1_ps(1.5f), c25 = _mm512_set1_ps(2.5f);
   const __m512 zero = _mm512_setzero_ps();
   for (int j0 = 0; j0 < b.n; j0 += 512) {
     const int j1 = std::min(b.n, j0 + 512);
@@ -195,11 +208,7 @@ inline void p2p_particles_f32(const NearBufferF32& b, float X, float Y, float Z,
       const __m512 dz = _mm512_sub_ps(vz, _mm512_loadu_ps(b.z.data() + j));
       const __m512 r2 = _mm512_fmadd_ps(
           dx, dx, _mm512_fmadd_ps(dy, dy, _mm512_fmadd_ps(dz, dz, _mm512_loadu_ps(b.d2.data() + j))));
-      __m512 inv = _mm512_rsqrt14_ps(r2);
-      inv = _mm512_mul_ps(inv, _mm512_fnmadd_ps(_mm512_mul_ps(half, r2), _mm512_mul_ps(inv, inv),
-                                                three_halves));
-      inv = _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(r2, zero, _CMP_GT_OQ), inv);
-      const __m512 inv3 = _mm512_mul_ps(inv, _mm512_mul_ps(inv, inv));
+      const __m512 inv3 = rsqrt_cubed(r2, zero, c15, c25);
       const __m512 px = _mm512_loadu_ps(b.ax.data() + j), py = _mm512_loadu_ps(b.ay.data() + j),
                    pz = _mm512_loadu_ps(b.az.data() + j);
       ax = _mm512_fmadd_ps(_mm512_fmsub_ps(py, dz, _mm512_mul_ps(pz, dy)), inv3, ax);
@@ -239,7 +248,7 @@ inline void p2p_particles_f32(const NearBufferF32& b, float X, float Y, float Z,
 inline void p2p_particles_f32_x4(const NearBufferF32& b, const float* X, const float* Y,
                                  const float* Z, double* const* u) {
 #if defined(__AVX512F__)
-  const __m512 half = _mm512_set1_ps(0.5f), three_halves = _mm512_set1_ps(1.5f);
+  const __m512 c15 = _mm512_set1_ps(1.5f), c25 = _mm512_set1_ps(2.5f);
   const __m512 zero = _mm512_setzero_ps();
   __m512 vx[4], vy[4], vz[4];
   for (int k = 0; k < 4; ++k) {
@@ -262,11 +271,7 @@ inline void p2p_particles_f32_x4(const NearBufferF32& b, const float* X, const f
         const __m512 dy = _mm512_sub_ps(vy[k], sy);
         const __m512 dz = _mm512_sub_ps(vz[k], sz);
         const __m512 r2 = _mm512_fmadd_ps(dx, dx, _mm512_fmadd_ps(dy, dy, _mm512_fmadd_ps(dz, dz, sd)));
-        __m512 inv = _mm512_rsqrt14_ps(r2);
-        inv = _mm512_mul_ps(inv, _mm512_fnmadd_ps(_mm512_mul_ps(half, r2), _mm512_mul_ps(inv, inv),
-                                                  three_halves));
-        inv = _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(r2, zero, _CMP_GT_OQ), inv);
-        const __m512 inv3 = _mm512_mul_ps(inv, _mm512_mul_ps(inv, inv));
+        const __m512 inv3 = rsqrt_cubed(r2, zero, c15, c25);
         ax[k] = _mm512_fmadd_ps(_mm512_fmsub_ps(py, dz, _mm512_mul_ps(pz, dy)), inv3, ax[k]);
         ay[k] = _mm512_fmadd_ps(_mm512_fmsub_ps(pz, dx, _mm512_mul_ps(px, dz)), inv3, ay[k]);
         az[k] = _mm512_fmadd_ps(_mm512_fmsub_ps(px, dy, _mm512_mul_ps(py, dx)), inv3, az[k]);
