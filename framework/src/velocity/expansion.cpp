@@ -31,6 +31,47 @@ void lane_sums(const int* sh, int mult, int cnt, const T* D, const T* MB, int n,
     }
   }
 }
+
+#if defined(__AVX512F__)
+// In-register transpose of 8 rows of 8 doubles.
+inline void transpose8(__m512d r[8]) {
+  __m512d t[8];
+  for (int i = 0; i < 4; ++i) {
+    t[2 * i] = _mm512_unpacklo_pd(r[2 * i], r[2 * i + 1]);
+    t[2 * i + 1] = _mm512_unpackhi_pd(r[2 * i], r[2 * i + 1]);
+  }
+  __m512d u[8];
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 2; ++k) {
+      u[4 * i + k] = _mm512_shuffle_f64x2(t[4 * i + k], t[4 * i + 2 + k], 0x88);
+      u[4 * i + 2 + k] = _mm512_shuffle_f64x2(t[4 * i + k], t[4 * i + 2 + k], 0xDD);
+    }
+  for (int k = 0; k < 4; ++k) {
+    r[k] = _mm512_shuffle_f64x2(u[k], u[4 + k], 0x88);
+    r[4 + k] = _mm512_shuffle_f64x2(u[k], u[4 + k], 0xDD);
+  }
+}
+#endif
+
+// out[j] += Σ_l rows[8j + l] for j < n, in the fixed pairwise order ((0+1)+(2+3))+((4+5)+(6+7)); with
+// AVX-512, eight rows at a time through an 8×8 transpose (the same additions, so the same bits).
+void add_lane_sums8(const double* rows, int n, double* out) {
+  int j = 0;
+#if defined(__AVX512F__)
+  for (; j + 8 <= n; j += 8) {
+    __m512d r[8];
+    for (int i = 0; i < 8; ++i) r[i] = _mm512_loadu_pd(rows + 8 * (j + i));
+    transpose8(r);
+    const __m512d s = _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(r[0], r[1]), _mm512_add_pd(r[2], r[3])),
+                                    _mm512_add_pd(_mm512_add_pd(r[4], r[5]), _mm512_add_pd(r[6], r[7])));
+    _mm512_storeu_pd(out + j, _mm512_add_pd(_mm512_loadu_pd(out + j), s));
+  }
+#endif
+  for (; j < n; ++j) {
+    const double* a = rows + 8 * j;
+    out[j] += ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+  }
+}
 }  // namespace
 
 Expansion::Expansion(int order) : p_(order), n_(count_up_to(order)) {
@@ -196,10 +237,7 @@ void Expansion::p2m_particles(const double* x, const double* y, const double* z,
       }
     }
   }
-  for (int j = 0; j < 3 * n_; ++j) {
-    const double* a = acc + j * W;
-    M[j] += ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
-  }
+  add_lane_sums8(acc, 3 * n_, M);
 }
 
 void Expansion::m2m(const double* child, double dx, double dy, double dz, double* parent,
@@ -245,8 +283,18 @@ void Expansion::m2m_children(const double* const* child, const double* dx, const
   double* MB = mono + n_ * W;      // MB[(c·n_ + k)·W + l] = child[l][c·n_ + k]
   double* b = MB + 3 * n_ * W;     // b[c·W + l] = d_l[c]
   lane_monomials(dx, dy, dz, count, n_, b, mono);
+  // Children's coefficients into lanes: MB[j·W + l] = child[l][j] (8×8 transposes with AVX-512).
+  int j0 = 0;
+#if defined(__AVX512F__)
+  for (; j0 + 8 <= 3 * n_; j0 += 8) {
+    __m512d r[8];
+    for (int l = 0; l < W; ++l) r[l] = l < count ? _mm512_loadu_pd(child[l] + j0) : _mm512_setzero_pd();
+    transpose8(r);
+    for (int i = 0; i < 8; ++i) _mm512_store_pd(MB + (j0 + i) * W, r[i]);
+  }
+#endif
   for (int l = 0; l < W; ++l)
-    for (int j = 0; j < 3 * n_; ++j) MB[j * W + l] = l < count ? child[l][j] : 0.0;
+    for (int j = j0; j < 3 * n_; ++j) MB[j * W + l] = l < count ? child[l][j] : 0.0;
   const double* M1 = MB + n_ * W;
   const double* M2 = MB + 2 * n_ * W;
   for (int n = 0; n < n_; ++n) {
@@ -540,7 +588,7 @@ inline void transpose16(__m512 r[16]) {
 #if defined(__AVX512F__)
 template <int NB>
 int Expansion::m2l_block_f32(int m, int me, int cnt, const float* gk, const float* D,
-                             const float* MB, float* acc) const {
+                             const float* MB, float* acc, bool first) const {
   constexpr int W = kBatchF32;
   const __m512 vg = _mm512_loadu_ps(gk);
   for (; m + NB <= me; m += NB) {
@@ -563,7 +611,8 @@ int Expansion::m2l_block_f32(int m, int me, int cnt, const float* gk, const floa
     for (int b = 0; b < NB; ++b)
       for (int c = 0; c < 3; ++c) {
         float* o = acc + (c * n_ + m + b) * W;
-        _mm512_storeu_ps(o, _mm512_fmadd_ps(a[b][c], vg, _mm512_loadu_ps(o)));
+        _mm512_storeu_ps(o, first ? _mm512_mul_ps(a[b][c], vg)
+                                  : _mm512_fmadd_ps(a[b][c], vg, _mm512_loadu_ps(o)));
       }
   }
   return m;
@@ -572,10 +621,12 @@ int Expansion::m2l_block_f32(int m, int me, int cnt, const float* gk, const floa
 
 void Expansion::m2l_batch_f32(const float* const* Mf, const double* RS, const double* rx,
                               const double* ry, const double* rz, const double* d2, int count,
-                              double R, int order, float* acc, float* scratch) const {
+                              double R, int order, float* acc, float* scratch, bool first) const {
   constexpr int W = kBatchF32;
   const int q_ = std::min(std::max(order, 0), p_);  // truncation order of this batch
   const int nq = count_up_to(q_);
+  if (first)  // the rows this order does not reach (the rest are stored, not accumulated)
+    for (int c = 0; c < 3; ++c) std::fill(acc + (c * n_ + nq) * W, acc + (c + 1) * n_ * W, 0.0f);
   const int stride = stride_f32();
   // 64-byte alignment: every lane row is one cache line (batch_scratch_f32() has the slack).
   float* D = reinterpret_cast<float*>((reinterpret_cast<std::uintptr_t>(scratch) + 63) &
@@ -658,13 +709,13 @@ void Expansion::m2l_batch_f32(const float* const* Mf, const double* RS, const do
     const float* gk = G + k * W;
     int m = mb;
 #if defined(__AVX512F__)
-    m = m2l_block_f32<6>(m, me, cnt, gk, D, MB, acc);
+    m = m2l_block_f32<6>(m, me, cnt, gk, D, MB, acc, first);
     switch (me - m) {  // the remainder in one block (a single-m block is load-bound)
-      case 5: m = m2l_block_f32<5>(m, me, cnt, gk, D, MB, acc); break;
-      case 4: m = m2l_block_f32<4>(m, me, cnt, gk, D, MB, acc); break;
-      case 3: m = m2l_block_f32<3>(m, me, cnt, gk, D, MB, acc); break;
-      case 2: m = m2l_block_f32<2>(m, me, cnt, gk, D, MB, acc); break;
-      case 1: m = m2l_block_f32<1>(m, me, cnt, gk, D, MB, acc); break;
+      case 5: m = m2l_block_f32<5>(m, me, cnt, gk, D, MB, acc, first); break;
+      case 4: m = m2l_block_f32<4>(m, me, cnt, gk, D, MB, acc, first); break;
+      case 3: m = m2l_block_f32<3>(m, me, cnt, gk, D, MB, acc, first); break;
+      case 2: m = m2l_block_f32<2>(m, me, cnt, gk, D, MB, acc, first); break;
+      case 1: m = m2l_block_f32<1>(m, me, cnt, gk, D, MB, acc, first); break;
       default: break;
     }
 #else
@@ -672,6 +723,8 @@ void Expansion::m2l_batch_f32(const float* const* Mf, const double* RS, const do
       float s0[W] = {}, s1[W] = {}, s2[W] = {};
       lane_sums<float, W>(shiftW_.data() + shift_begin_[m], 1, cnt, D, MB, n_, s0, s1, s2);
       float* o = acc + m * W;
+      if (first)
+        for (int l = 0; l < W; ++l) o[l] = o[n_ * W + l] = o[2 * n_ * W + l] = 0.0f;
 #pragma omp simd
       for (int l = 0; l < W; ++l) {
         o[l] += s0[l] * gk[l];

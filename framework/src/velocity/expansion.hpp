@@ -95,9 +95,11 @@ class ROTORLAB_API Expansion {  // exported for the unit tests
   /// Mf[l] are to_scaled_f32() copies with scales RS[l]; r_l = z_source − z_target, δ² d2[l].
   /// order ≤ p truncates the translation to |n| + |m| ≤ order (the coefficient numbering by degree
   /// makes that a prefix of every table), for pairs well inside the acceptance criterion.
+  /// first: acc is written, not accumulated (and its rows above `order` zeroed), which saves zeroing
+  /// the 3·size()·16 floats per target cell; a target's first batch must have its largest order.
   void m2l_batch_f32(const float* const* Mf, const double* RS, const double* rx, const double* ry,
                      const double* rz, const double* d2, int count, double R, int order,
-                     float* acc, float* scratch) const;
+                     float* acc, float* scratch, bool first = false) const;
   /// L += (−1)^{|m|} R^{−|m|−1} Σ_l acc (lane sums in a fixed order, in double).
   void m2l_reduce_f32(const float* acc, double R, double* L) const;
   /// Number of multiply–adds in one M2L (for the P2P/M2L cost balance).
@@ -129,7 +131,7 @@ class ROTORLAB_API Expansion {  // exported for the unit tests
   std::vector<int> gather_begin_, gather_k_, gather_t_;  // M2M gather form: n ← (k, t), ×8 offsets                   // shift_ · kBatchF32 (float offsets into a lane table)
   template <int NB>
   int m2l_block_f32(int m, int me, int cnt, const float* gk, const float* D, const float* MB,
-                    float* acc) const;
+                    float* acc, bool first) const;
   int first_[3], second_[6];                  // indices of e_k and e_k + e_l
 };
 

@@ -149,8 +149,10 @@ struct Worker {
       for (; e < far.size() && far[e].t == t; ++e)
         R = std::min(R, std::sqrt(far[e].rx * far[e].rx + far[e].ry * far[e].ry +
                                   far[e].rz * far[e].rz + far[e].d2));
-      std::fill_n(acc, n3 * W, 0.0f);
+      // The first batch (the largest order: sorted by order within t) writes acc instead of zeroing
+      // 3·size()·16 floats per target cell first (memset had been ~4 % of a run).
       for (std::size_t b = a; b < e;) {
+        const bool first = b == a;
         const float* M[W];
         double rs[W], rx[W], ry[W], rz[W], d2[W];
         const int order = far[b].order;  // batches never mix orders (sorted by order within t)
@@ -163,7 +165,7 @@ struct Worker {
           rz[k] = far[b].rz;
           d2[k] = far[b].d2;
         }
-        im.exp.m2l_batch_f32(M, rs, rx, ry, rz, d2, k, R, order, acc, scratch_f.data());
+        im.exp.m2l_batch_f32(M, rs, rx, ry, rz, d2, k, R, order, acc, scratch_f.data(), first);
       }
       im.exp.m2l_reduce_f32(acc, R, local(t));
       a = e;
