@@ -398,10 +398,15 @@ void FastBiotSavart::Impl::evaluate(PointsIn targets, PointsOut velocity, Gradie
   // Targets equal to the particle sources (same points in the same order): the source tree is the
   // target tree (build_octree would rebuild the very same tree), and its sorted coordinates are reused.
   bool same = !ptree.empty() && m == particles.size() && set.target_leaf == set.source_leaf;
-  for (int i = 0; same && i < m; ++i) {
-    const int j = ptree.tree.order[i];
-    same = targets(0, j) == particles.x[i] && targets(1, j) == particles.y[i] &&
-           targets(2, j) == particles.z[i];
+  if (same) {
+    int differ = 0;
+#pragma omp parallel for schedule(static) reduction(+ : differ)
+    for (int i = 0; i < m; ++i) {
+      const int j = ptree.tree.order[i];
+      differ += !(targets(0, j) == particles.x[i] && targets(1, j) == particles.y[i] &&
+                  targets(2, j) == particles.z[i]);
+    }
+    same = differ == 0;
   }
   Octree own;
   std::vector<double> ox, oy, oz;
@@ -428,9 +433,9 @@ void FastBiotSavart::Impl::evaluate(PointsIn targets, PointsOut velocity, Gradie
   const int ncut = static_cast<int>(cut.size());
   long long m2l = 0, pairs = 0;
   // A cell pair is summed directly when that costs less than its M2L. Measured per thread at p = 9
-  // (AVX-512): a float M2L in batches of 16 costs 0.6 µs and a float near-field pair 0.32 ns, so one
-  // M2L ≈ m2l_cost()/2.6 pairs (m2l_cost()/2 measured best at 1e5 and 1e6); in double (8 lanes
-  // each) one M2L ≈ m2l_cost()/5 pairs.
+  // (AVX-512, fifth session): a float M2L in batches of 16 costs 0.33–0.42 µs and a float near-field
+  // pair 0.13–0.16 ns, so one M2L ≈ m2l_cost()/2 pairs (also measured best at 1e5 and 1e6); in
+  // double (8 lanes each) one M2L ≈ m2l_cost()/5 pairs.
   const long long direct_pairs = set.single ? exp.m2l_cost() / 2 : exp.m2l_cost() / 5;
 #pragma omp parallel reduction(+ : m2l, pairs)
   {
@@ -448,6 +453,8 @@ void FastBiotSavart::Impl::evaluate(PointsIn targets, PointsOut velocity, Gradie
     m2l += w.m2l;
     pairs += w.pairs;
   }
+  // order is a permutation: every column is written by one iteration.
+#pragma omp parallel for schedule(static)
   for (int i = 0; i < m; ++i) {
     const int j = tt.order[i];
     for (int k = 0; k < 3; ++k) velocity(k, j) += u[3 * i + k];
