@@ -704,7 +704,12 @@ void Expansion::m2l_batch_f32(const float* const* Mf, const double* RS, const do
   }
   // acc_m += (R/s)^{|m|+1} Σ_{|n| ≤ p−|m|} M'_n D'_{n+m}: blocks of four m of one degree share each
   // multipole load (12 accumulators), then pairs and singles.
-  for (int k = 0; k <= q_; ++k) {
+  // k = 0 is skipped: L_0 (ψ at the cell centre) is never used, since u = ∇ × ψ and the L2L of
+  // every L_m with |m| ≥ 1 reads only L_{m+k}, |m+k| ≥ 1 (it cost C(q+3,3) of the C(q+6,6)
+  // multiply-adds per component). Its row stays 0 (zeroed by the first batch).
+  if (first)
+    for (int c = 0; c < 3; ++c) std::fill_n(acc + c * n_ * W, W, 0.0f);
+  for (int k = 1; k <= q_; ++k) {
     const int mb = count_up_to(k - 1), me = count_up_to(k), cnt = count_up_to(q_ - k);
     const float* gk = G + k * W;
     int m = mb;
