@@ -98,7 +98,7 @@ void direct_biot_savart(const BiotSavartSources& sources, PointsIn targets, Poin
   constexpr int kTargetBlock = 16;
   constexpr int kSourceTile = 4096;
   const int nblock = (m + kTargetBlock - 1) / kTargetBlock;
-#pragma omp parallel for schedule(dynamic, 4)
+#pragma omp parallel for schedule(dynamic, 1)
   for (int b = 0; b < nblock; ++b) {
     const int i0 = b * kTargetBlock;
     const int i1 = std::min(m, i0 + kTargetBlock);
@@ -115,8 +115,13 @@ void direct_biot_savart(const BiotSavartSources& sources, PointsIn targets, Poin
       }
     }
     for (int i = i0; i < i1; ++i) {
-      p2p_segments(g, 0, g.size(), targets(0, i), targets(1, i), targets(2, i), u[i - i0],
-                   gradient ? gr[i - i0] : nullptr);
+      // Velocity only: the struct-of-arrays loop that vectorises (the FMM's segment near field);
+      // with the gradient, the per-segment closed form of rotorlab/biot_savart.hpp.
+      if (gradient)
+        p2p_segments(g, 0, g.size(), targets(0, i), targets(1, i), targets(2, i), u[i - i0],
+                     gr[i - i0]);
+      else
+        p2p_segments_velocity(g, 0, g.size(), targets(0, i), targets(1, i), targets(2, i), u[i - i0]);
       for (int k = 0; k < 3; ++k) velocity(k, i) += u[i - i0][k];
       if (gradient)
         for (int k = 0; k < 9; ++k) (*gradient)(k, i) += gr[i - i0][k];
