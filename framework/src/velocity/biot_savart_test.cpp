@@ -195,4 +195,53 @@ TEST(BiotSavartKernel, SegmentGradientMatchesFiniteDifferences) {
 }
 
 }  // namespace
+TEST(BiotSavartKernel, DirectSegmentSumMatchesTheClosedFormPerSegment) {
+  // direct_biot_savart sums segments with the struct-of-arrays loop (the FMM's near field); each
+  // target must get the sum of segment_velocity over the segments, for every core model, including
+  // the special cases: targets on a segment's line and at its end points (0), a zero-length
+  // segment (0) and default cores. Same operations in another order: agreement to 1e-12 of the
+  // largest velocity.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const int ns = 37;
+  BiotSavartSources src;
+  src.segments.start.resize(3, ns);
+  src.segments.end.resize(3, ns);
+  src.segments.gamma.resize(ns);
+  src.segments.core.resize(ns);
+  for (int j = 0; j < ns; ++j) {
+    src.segments.start.col(j) = Vec3(U(rng), U(rng), U(rng));
+    src.segments.end.col(j) = src.segments.start.col(j) + 0.4 * Vec3(U(rng), U(rng), U(rng));
+    src.segments.gamma(j) = U(rng);
+    src.segments.core(j) = j % 5 == 0 ? 0.0 : 0.05 * (1.0 + U(rng));
+  }
+  src.segments.end.col(3) = src.segments.start.col(3);  // zero length
+  src.segment_default_core = 0.03;
+  Points x(3, 40);
+  for (int i = 0; i < 36; ++i) x.col(i) = Vec3(U(rng), U(rng), U(rng));
+  x.col(36) = src.segments.start.col(7);                                            // end point
+  x.col(37) = src.segments.end.col(8);                                              // end point
+  x.col(38) = 0.5 * (src.segments.start.col(9) + src.segments.end.col(9));          // on the line
+  x.col(39) = 2.0 * src.segments.end.col(10) - src.segments.start.col(10);          // on the extension
+  for (CoreModel model : {CoreModel::kVatistas, CoreModel::kScully, CoreModel::kSingular}) {
+    src.segment_model = model;
+    Points u = Points::Zero(3, x.cols());
+    direct_biot_savart(src, x, u);
+    double scale = 0.0, worst = 0.0;
+    for (int i = 0; i < x.cols(); ++i) {
+      Vec3 ref = Vec3::Zero();
+      for (int j = 0; j < ns; ++j) {
+        const double rc = src.segments.core(j) > 0.0 ? src.segments.core(j) : src.segment_default_core;
+        ref += segment_velocity(x.col(i), src.segments.start.col(j), src.segments.end.col(j),
+                                src.segments.gamma(j), rc, model);
+      }
+      ASSERT_TRUE(u.col(i).allFinite());
+      scale = std::max(scale, ref.norm());
+      worst = std::max(worst, (u.col(i) - ref).norm());
+    }
+    EXPECT_GT(scale, 0.1);
+    EXPECT_LT(worst, 1e-12 * scale) << "core model " << static_cast<int>(model);
+  }
+}
+
 }  // namespace rotorlab
