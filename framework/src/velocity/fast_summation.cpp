@@ -30,16 +30,17 @@ velocity::Settings resolve(const FastSummationOptions& o) {
     throw std::invalid_argument("FastSummationOptions: theta must be 0 (auto) or in (0, 1), got " +
                                 std::to_string(o.theta));
   // Measured rel. L2 velocity errors at N = 1e5 (uniform random strengths, the harder of the two
-  // sets; docs/fast_summation.md): (6, 0.5) 2.7e-4, (7, 0.5) 1.1e-4, (9, 0.55) 4.1e-5 (4.5e-5 at
-  // N = 1e6), (8, 0.4) 5.3e-6. Each row keeps the measured error at or below about half its tolerance.
-  // At 1e-4, (9, 0.55) costs less than (8, 0.5) for the same error: fewer M2L and near-field pairs.
+  // sets; docs/fast_summation.md): (9, 0.65) 2.4e-4 (2.5e-4 at N = 1e6), (9, 0.6) 1.05e-4 (1.2e-4),
+  // (9, 0.55) 4.0e-5 (4.6e-5), (12, 0.55) 2.2e-6. Each row keeps the measured error at or below
+  // about half its tolerance at the smallest cost found by a (p, θ) scan (fifth session: the old
+  // rows (6, 0.5), (7, 0.5) and (8, 0.4) were slower than (9, 0.55) itself).
   struct Row {
     double tolerance;
     int order;
     double theta;
   };
-  static constexpr Row kTable[] = {{1e-3, 6, 0.5},  {3e-4, 7, 0.5},  {1e-4, 9, 0.55},
-                                   {1e-5, 8, 0.4},  {1e-6, 10, 0.4}, {1e-7, 12, 0.35},
+  static constexpr Row kTable[] = {{1e-3, 9, 0.65},  {3e-4, 9, 0.6},   {1e-4, 9, 0.55},
+                                   {1e-5, 12, 0.55}, {1e-6, 10, 0.4},  {1e-7, 12, 0.35},
                                    {0.0, 12, 0.3}};
   const Row* row = kTable;
   while (row->tolerance > o.tolerance) ++row;
