@@ -35,7 +35,9 @@ ParamSchema VorticityTransportWake::schema() {
   s.optional<double>("max_distance_radii", 8.0, "Vorticity farther than this many radii from the "
                      "reference point is deleted (one grid level)", "-").range(0.5, 1000.0);
   s.optional<int>("max_cells", 4000000, "Stop with an error if the grid grows beyond this").min(512);
-  s.optional<double>("fast_tolerance", 1e-4, "Relative tolerance of the fast Biot-Savart summation", "-")
+  // 1e-3: the Caradonna–Tung VTM case gives C_T 0.004525990 against 0.004525980 at 1e-4 (2e-6
+  // relative, far below the grid's few per cent) in 14 % less time (docs/vtm.md).
+  s.optional<double>("fast_tolerance", 1e-3, "Relative tolerance of the fast Biot-Savart summation", "-")
       .range(1e-10, 0.1);
   return s;
 }
