@@ -31,16 +31,18 @@ velocity::Settings resolve(const FastSummationOptions& o) {
                                 std::to_string(o.theta));
   // Measured rel. L2 velocity errors at N = 1e5 (uniform random strengths, the harder of the two
   // sets; docs/fast_summation.md): (9, 0.65) 2.4e-4 (2.5e-4 at N = 1e6), (9, 0.6) 1.05e-4 (1.2e-4),
-  // (9, 0.55) 4.0e-5 (4.6e-5), (12, 0.55) 2.2e-6. Each row keeps the measured error at or below
+  // (9, 0.55) 4.0e-5 (4.6e-5), (8, 0.4) 5.3–5.7e-6. Each row keeps the measured error at or below
   // about half its tolerance at the smallest cost found by a (p, θ) scan (fifth session: the old
-  // rows (6, 0.5), (7, 0.5) and (8, 0.4) were slower than (9, 0.55) itself).
+  // 1e-3 and 3e-4 rows (6, 0.5) and (7, 0.5) were slower than (9, 0.55) itself). At 1e-5, (12, 0.55)
+  // is 8 % faster for particles onto themselves but 6 % slower for its main user, the blade lattice
+  // (a few thousand segments onto ~1e5 wake cells, where the L2P at p = 12 dominates), so it stays.
   struct Row {
     double tolerance;
     int order;
     double theta;
   };
-  static constexpr Row kTable[] = {{1e-3, 9, 0.65},  {3e-4, 9, 0.6},   {1e-4, 9, 0.55},
-                                   {1e-5, 12, 0.55}, {1e-6, 10, 0.4},  {1e-7, 12, 0.35},
+  static constexpr Row kTable[] = {{1e-3, 9, 0.65}, {3e-4, 9, 0.6},  {1e-4, 9, 0.55},
+                                   {1e-5, 8, 0.4},  {1e-6, 10, 0.4}, {1e-7, 12, 0.35},
                                    {0.0, 12, 0.3}};
   const Row* row = kTable;
   while (row->tolerance > o.tolerance) ++row;
