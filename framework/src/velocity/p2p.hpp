@@ -389,13 +389,104 @@ inline void p2p_segments_velocity(const SegmentSoA& s, int j0, int j1, double x,
   u[2] += kInvFourPi * uz;
 }
 
+#if defined(__AVX512F__)
+/// 1/√v and 1/v in double from the 14-bit estimates and two Newton steps (relative error ~1e-16, no
+/// sqrt or division instruction: those issue one per 8–16 cycles on 512-bit doubles).
+inline __m512d rsqrt_pd_nr2(__m512d v) {
+  const __m512d half = _mm512_set1_pd(0.5), c15 = _mm512_set1_pd(1.5);
+  const __m512d hv = _mm512_mul_pd(half, v);
+  __m512d y = _mm512_rsqrt14_pd(v);
+  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(hv, _mm512_mul_pd(y, y), c15));
+  return _mm512_mul_pd(y, _mm512_fnmadd_pd(hv, _mm512_mul_pd(y, y), c15));
+}
+inline __m512d rcp_pd_nr2(__m512d v) {
+  const __m512d two = _mm512_set1_pd(2.0);
+  __m512d y = _mm512_rcp14_pd(v);
+  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(v, y, two));
+  return _mm512_mul_pd(y, _mm512_fnmadd_pd(v, y, two));
+}
+
+/// p2p_segments_velocity with AVX-512 intrinsics: the same operations and special cases, with 1/√
+/// and 1/x from rsqrt14/rcp14 and two Newton steps.
+template <CoreModel kModel>
+inline void p2p_segments_velocity_avx512(const SegmentSoA& s, int j0, int j1, double x, double y,
+                                         double z, double* u) {
+  const __m512d X = _mm512_set1_pd(x), Y = _mm512_set1_pd(y), Z = _mm512_set1_pd(z);
+  const __m512d zero = _mm512_setzero_pd(), tiny_rel = _mm512_set1_pd(1e-24);
+  const __m512d big = _mm512_set1_pd(1e300);
+  __m512d ux = zero, uy = zero, uz = zero;
+  for (int j = j0; j < j1; j += 8) {
+    const __mmask8 m = j1 - j >= 8 ? 0xFF : static_cast<__mmask8>((1u << (j1 - j)) - 1u);
+    const __m512d ax = _mm512_maskz_loadu_pd(m, s.ax.data() + j), ay = _mm512_maskz_loadu_pd(m, s.ay.data() + j),
+                  az = _mm512_maskz_loadu_pd(m, s.az.data() + j), bx = _mm512_maskz_loadu_pd(m, s.bx.data() + j),
+                  by = _mm512_maskz_loadu_pd(m, s.by.data() + j), bz = _mm512_maskz_loadu_pd(m, s.bz.data() + j);
+    const __m512d gm = _mm512_maskz_loadu_pd(m, s.gamma.data() + j);
+    const __m512d rc = _mm512_maskz_loadu_pd(m, s.core.data() + j);
+    const __m512d r0x = _mm512_sub_pd(bx, ax), r0y = _mm512_sub_pd(by, ay), r0z = _mm512_sub_pd(bz, az);
+    const __m512d r1x = _mm512_sub_pd(X, ax), r1y = _mm512_sub_pd(Y, ay), r1z = _mm512_sub_pd(Z, az);
+    const __m512d r2x = _mm512_sub_pd(X, bx), r2y = _mm512_sub_pd(Y, by), r2z = _mm512_sub_pd(Z, bz);
+    const __m512d l2 = _mm512_fmadd_pd(r0x, r0x, _mm512_fmadd_pd(r0y, r0y, _mm512_mul_pd(r0z, r0z)));
+    const __m512d m1 = _mm512_fmadd_pd(r1x, r1x, _mm512_fmadd_pd(r1y, r1y, _mm512_mul_pd(r1z, r1z)));
+    const __m512d m2 = _mm512_fmadd_pd(r2x, r2x, _mm512_fmadd_pd(r2y, r2y, _mm512_mul_pd(r2z, r2z)));
+    const __m512d tiny2 = _mm512_mul_pd(tiny_rel, l2);  // (1e-12 |r0|)²
+    const __m512d cx = _mm512_fmsub_pd(r1y, r2z, _mm512_mul_pd(r1z, r2y));
+    const __m512d cy = _mm512_fmsub_pd(r1z, r2x, _mm512_mul_pd(r1x, r2z));
+    const __m512d cz = _mm512_fmsub_pd(r1x, r2y, _mm512_mul_pd(r1y, r2x));
+    const __m512d il2 = rcp_pd_nr2(l2);
+    const __m512d q = _mm512_mul_pd(_mm512_fmadd_pd(cx, cx, _mm512_fmadd_pd(cy, cy, _mm512_mul_pd(cz, cz))), il2);
+    const __m512d in1 = rsqrt_pd_nr2(m1), in2 = rsqrt_pd_nr2(m2);
+    const __m512d sdot = _mm512_fmadd_pd(
+        r0x, _mm512_fmsub_pd(r1x, in1, _mm512_mul_pd(r2x, in2)),
+        _mm512_fmadd_pd(r0y, _mm512_fmsub_pd(r1y, in1, _mm512_mul_pd(r2y, in2)),
+                        _mm512_mul_pd(r0z, _mm512_fmsub_pd(r1z, in1, _mm512_mul_pd(r2z, in2)))));
+    const __m512d rc2 = _mm512_mul_pd(rc, rc);
+    __m512d w;
+    __mmask8 wok;
+    if constexpr (kModel == CoreModel::kVatistas) {
+      const __m512d v = _mm512_fmadd_pd(rc2, rc2, _mm512_mul_pd(q, q));
+      w = rsqrt_pd_nr2(v);
+      wok = _mm512_cmp_pd_mask(v, zero, _CMP_GT_OQ);
+    } else if constexpr (kModel == CoreModel::kScully) {
+      const __m512d v = _mm512_add_pd(rc2, q);
+      w = rcp_pd_nr2(v);
+      wok = _mm512_cmp_pd_mask(v, zero, _CMP_GT_OQ);
+    } else {
+      w = rcp_pd_nr2(q);
+      wok = _mm512_cmp_pd_mask(q, rc2, _CMP_GE_OQ) &
+            _mm512_cmp_pd_mask(q, tiny2, _CMP_GT_OQ) &  // q > tiny² = 1e-24 l2
+            _mm512_cmp_pd_mask(q, zero, _CMP_GT_OQ);
+    }
+    // on: l2 > 0, |r1| > tiny, |r2| > tiny, w finite (as in p2p_segments_velocity).
+    const __mmask8 on = m & wok & _mm512_cmp_pd_mask(l2, zero, _CMP_GT_OQ) &
+                        _mm512_cmp_pd_mask(m1, tiny2, _CMP_GT_OQ) &
+                        _mm512_cmp_pd_mask(m2, tiny2, _CMP_GT_OQ) &
+                        _mm512_cmp_pd_mask(w, big, _CMP_LT_OQ);
+    const __m512d f = _mm512_maskz_mul_pd(on, _mm512_mul_pd(gm, sdot), _mm512_mul_pd(w, il2));
+    ux = _mm512_fmadd_pd(f, cx, ux);
+    uy = _mm512_fmadd_pd(f, cy, uy);
+    uz = _mm512_fmadd_pd(f, cz, uz);
+  }
+  u[0] += kInvFourPi * _mm512_reduce_add_pd(ux);
+  u[1] += kInvFourPi * _mm512_reduce_add_pd(uy);
+  u[2] += kInvFourPi * _mm512_reduce_add_pd(uz);
+}
+#endif
+
 inline void p2p_segments_velocity(const SegmentSoA& s, int j0, int j1, double x, double y, double z,
                                   double* u) {
+#if defined(__AVX512F__)
+  switch (s.model) {
+    case CoreModel::kVatistas: return p2p_segments_velocity_avx512<CoreModel::kVatistas>(s, j0, j1, x, y, z, u);
+    case CoreModel::kScully: return p2p_segments_velocity_avx512<CoreModel::kScully>(s, j0, j1, x, y, z, u);
+    case CoreModel::kSingular: return p2p_segments_velocity_avx512<CoreModel::kSingular>(s, j0, j1, x, y, z, u);
+  }
+#else
   switch (s.model) {
     case CoreModel::kVatistas: return p2p_segments_velocity<CoreModel::kVatistas>(s, j0, j1, x, y, z, u);
     case CoreModel::kScully: return p2p_segments_velocity<CoreModel::kScully>(s, j0, j1, x, y, z, u);
     case CoreModel::kSingular: return p2p_segments_velocity<CoreModel::kSingular>(s, j0, j1, x, y, z, u);
   }
+#endif
 }
 
 /// u += velocity (and g += gradient when g is not null) of segments j0..j1−1.
