@@ -26,7 +26,7 @@ trim:
   average_revs: 2
   tolerance: 3.0e-5
 time:
-  revolutions: 32               # 9 min on 2 cores; the residual reached 5.2e-5 (docs/vtm.md)
+  revolutions: 32               # 7 min on 2 cores; the residual reached 5.2e-5 (docs/vtm.md)
   steps_per_rev: 68
   average_revs: 2
 quick:
