@@ -194,7 +194,6 @@ TEST(BiotSavartKernel, SegmentGradientMatchesFiniteDifferences) {
     }
 }
 
-}  // namespace
 TEST(BiotSavartKernel, DirectSegmentSumMatchesTheClosedFormPerSegment) {
   // direct_biot_savart sums segments with the struct-of-arrays loop (the FMM's near field); each
   // target must get the sum of segment_velocity over the segments, for every core model, including
@@ -244,4 +243,5 @@ TEST(BiotSavartKernel, DirectSegmentSumMatchesTheClosedFormPerSegment) {
   }
 }
 
+}  // namespace
 }  // namespace rotorlab

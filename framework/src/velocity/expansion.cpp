@@ -625,8 +625,13 @@ void Expansion::m2l_batch_f32(const float* const* Mf, const double* RS, const do
   constexpr int W = kBatchF32;
   const int q_ = std::min(std::max(order, 0), p_);  // truncation order of this batch
   const int nq = count_up_to(q_);
-  if (first)  // the rows this order does not reach (the rest are stored, not accumulated)
-    for (int c = 0; c < 3; ++c) std::fill(acc + (c * n_ + nq) * W, acc + (c + 1) * n_ * W, 0.0f);
+  // The first batch stores its rows instead of accumulating; it zeroes the rows it does not
+  // compute: those above this order, and m = 0 (never computed, see the contraction below).
+  if (first)
+    for (int c = 0; c < 3; ++c) {
+      std::fill_n(acc + c * n_ * W, W, 0.0f);
+      std::fill(acc + (c * n_ + nq) * W, acc + (c + 1) * n_ * W, 0.0f);
+    }
   const int stride = stride_f32();
   // 64-byte alignment: every lane row is one cache line (batch_scratch_f32() has the slack).
   float* D = reinterpret_cast<float*>((reinterpret_cast<std::uintptr_t>(scratch) + 63) &
@@ -707,8 +712,6 @@ void Expansion::m2l_batch_f32(const float* const* Mf, const double* RS, const do
   // k = 0 is skipped: L_0 (ψ at the cell centre) is never used, since u = ∇ × ψ and the L2L of
   // every L_m with |m| ≥ 1 reads only L_{m+k}, |m+k| ≥ 1 (it cost C(q+3,3) of the C(q+6,6)
   // multiply-adds per component). Its row stays 0 (zeroed by the first batch).
-  if (first)
-    for (int c = 0; c < 3; ++c) std::fill_n(acc + c * n_ * W, W, 0.0f);
   for (int k = 1; k <= q_; ++k) {
     const int mb = count_up_to(k - 1), me = count_up_to(k), cnt = count_up_to(q_ - k);
     const float* gk = G + k * W;

@@ -127,8 +127,8 @@ class ROTORLAB_API Expansion {  // exported for the unit tests
   std::vector<double> sign_;                  // (−1)^{|n|}
   std::vector<double> rc1_, rc2_;             // −(2|n|−1)/|n|, −(|n|−1)/|n| (recurrence weights)
   std::vector<int> shift_, shift_begin_, shift_count_;
-  std::vector<int> shiftW_;
-  std::vector<int> gather_begin_, gather_k_, gather_t_;  // M2M gather form: n ← (k, t), ×8 offsets                   // shift_ · kBatchF32 (float offsets into a lane table)
+  std::vector<int> shiftW_;                   // shift_ · kBatchF32 (float offsets into a lane table)
+  std::vector<int> gather_begin_, gather_k_, gather_t_;  // M2M gather form: n ← (k, t), ×8 offsets
   template <int NB>
   int m2l_block_f32(int m, int me, int cnt, const float* gk, const float* D, const float* MB,
                     float* acc, bool first) const;

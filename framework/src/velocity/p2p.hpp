@@ -52,6 +52,35 @@ struct SourceRange {
   int end;
 };
 
+#if defined(__AVX512F__)
+/// 1/√v and 1/v in double from the 14-bit estimates and two Newton steps (relative error ~1e-16, no
+/// sqrt or division instruction: those issue one per 8–16 cycles on 512-bit doubles).
+inline __m512d rsqrt_pd_nr2(__m512d v) {
+  const __m512d half = _mm512_set1_pd(0.5), c15 = _mm512_set1_pd(1.5);
+  const __m512d hv = _mm512_mul_pd(half, v);
+  __m512d y = _mm512_rsqrt14_pd(v);
+  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(hv, _mm512_mul_pd(y, y), c15));
+  return _mm512_mul_pd(y, _mm512_fnmadd_pd(hv, _mm512_mul_pd(y, y), c15));
+}
+inline __m512d rcp_pd_nr2(__m512d v) {
+  const __m512d two = _mm512_set1_pd(2.0);
+  __m512d y = _mm512_rcp14_pd(v);
+  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(v, y, two));
+  return _mm512_mul_pd(y, _mm512_fnmadd_pd(v, y, two));
+}
+
+/// ρ^{−3} in single precision from y = rsqrt14(ρ²) (|e| ≤ 2^−14) and one Newton step taken on ρ^{−3}
+/// itself: y³ (5/2 − 3/2 ρ² y²) = ρ^{−3} (1 − 7.5 e² + O(e³)), relative error ≤ 2.8e-8, below float
+/// rounding, in five operations (a Newton step on 1/ρ and the cube take six). 0 where ρ² = 0 (the
+/// singular self term).
+inline __m512 rsqrt_cubed(__m512 r2, __m512 zero, __m512 c15, __m512 c25) {
+  const __m512 y = _mm512_rsqrt14_ps(r2);
+  const __m512 y2 = _mm512_mul_ps(y, y);
+  const __m512 h = _mm512_fnmadd_ps(c15, _mm512_mul_ps(r2, y2), c25);
+  return _mm512_maskz_mul_ps(_mm512_cmp_ps_mask(r2, zero, _CMP_GT_OQ), _mm512_mul_ps(y2, y), h);
+}
+#endif
+
 /// u += velocity at (x, y, z) of the particles in ranges[0..nr−1] (one accumulation, one reduction).
 inline void p2p_particles(const ParticleSoA& s, const SourceRange* ranges, int nr, double x,
                           double y, double z, double* u) {
@@ -64,9 +93,8 @@ inline void p2p_particles(const ParticleSoA& s, const SourceRange* ranges, int n
   const double* d2 = s.d2.data();
   double ux = 0.0, uy = 0.0, uz = 0.0;
 #if defined(__AVX512F__)
-  // 1/ρ from the 14-bit estimate and two Newton steps (relative error ~1e-16, no sqrt/div).
+  // 1/ρ from the 14-bit estimate and two Newton steps (rsqrt_pd_nr2: ~1e-16, no sqrt/div).
   const __m512d X = _mm512_set1_pd(x), Y = _mm512_set1_pd(y), Z = _mm512_set1_pd(z);
-  const __m512d half = _mm512_set1_pd(0.5), three_halves = _mm512_set1_pd(1.5);
   const __m512d zero = _mm512_setzero_pd();
   __m512d ax = zero, ay = zero, az = zero;
   for (int r = 0; r < nr; ++r) {
@@ -78,11 +106,8 @@ inline void p2p_particles(const ParticleSoA& s, const SourceRange* ranges, int n
       const __m512d dz = _mm512_sub_pd(Z, _mm512_maskz_loadu_pd(k, sz + j));
       const __m512d r2 = _mm512_fmadd_pd(
           dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, _mm512_maskz_loadu_pd(k, d2 + j))));
-      __m512d inv = _mm512_rsqrt14_pd(r2);
-      const __m512d h = _mm512_mul_pd(half, r2);
-      inv = _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
-      inv = _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
-      inv = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(r2, zero, _CMP_GT_OQ) & k, inv);
+      const __m512d inv = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(r2, zero, _CMP_GT_OQ) & k,
+                                              rsqrt_pd_nr2(r2));
       const __m512d inv3 = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
       const __m512d px = _mm512_maskz_loadu_pd(k, qx + j), py = _mm512_maskz_loadu_pd(k, qy + j),
                     pz = _mm512_maskz_loadu_pd(k, qz + j);
@@ -117,19 +142,6 @@ inline void p2p_particles(const ParticleSoA& s, const SourceRange* ranges, int n
 /// A target cell's near-field particles gathered in single precision, positions relative to the
 /// target cell's centre (so the float coordinates carry the local separation to ~6e-8 of the cell
 /// size, not of the domain). Padded to a multiple of 16 with zero-strength, unit-core particles.
-#if defined(__AVX512F__)
-/// ρ^{−3} in single precision from y = rsqrt14(ρ²) (|e| ≤ 2^−14) and one Newton step taken on ρ^{−3}
-/// itself: y³ (5/2 − 3/2 ρ² y²) = ρ^{−3} (1 − 7.5 e² + O(e³)), relative error ≤ 2.8e-8, below float
-/// rounding, in five operations (a Newton step on 1/ρ and the cube take six). 0 where ρ² = 0 (the
-/// singular self term).
-inline __m512 rsqrt_cubed(__m512 r2, __m512 zero, __m512 c15, __m512 c25) {
-  const __m512 y = _mm512_rsqrt14_ps(r2);
-  const __m512 y2 = _mm512_mul_ps(y, y);
-  const __m512 h = _mm512_fnmadd_ps(c15, _mm512_mul_ps(r2, y2), c25);
-  return _mm512_maskz_mul_ps(_mm512_cmp_ps_mask(r2, zero, _CMP_GT_OQ), _mm512_mul_ps(y2, y), h);
-}
-#endif
-
 struct NearBufferF32 {
   HugeVector<float> x, y, z, ax, ay, az, d2;  // 64-byte aligned
   int n = 0;  ///< padded length
@@ -390,22 +402,6 @@ inline void p2p_segments_velocity(const SegmentSoA& s, int j0, int j1, double x,
 }
 
 #if defined(__AVX512F__)
-/// 1/√v and 1/v in double from the 14-bit estimates and two Newton steps (relative error ~1e-16, no
-/// sqrt or division instruction: those issue one per 8–16 cycles on 512-bit doubles).
-inline __m512d rsqrt_pd_nr2(__m512d v) {
-  const __m512d half = _mm512_set1_pd(0.5), c15 = _mm512_set1_pd(1.5);
-  const __m512d hv = _mm512_mul_pd(half, v);
-  __m512d y = _mm512_rsqrt14_pd(v);
-  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(hv, _mm512_mul_pd(y, y), c15));
-  return _mm512_mul_pd(y, _mm512_fnmadd_pd(hv, _mm512_mul_pd(y, y), c15));
-}
-inline __m512d rcp_pd_nr2(__m512d v) {
-  const __m512d two = _mm512_set1_pd(2.0);
-  __m512d y = _mm512_rcp14_pd(v);
-  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(v, y, two));
-  return _mm512_mul_pd(y, _mm512_fnmadd_pd(v, y, two));
-}
-
 /// p2p_segments_velocity with AVX-512 intrinsics: the same operations and special cases, with 1/√
 /// and 1/x from rsqrt14/rcp14 and two Newton steps.
 template <CoreModel kModel>
