@@ -26,9 +26,16 @@
 // Precision: for tolerances ≥ 1e-5 the near field and the M2L run in single precision, with
 // coordinates relative to the target cell and each translation scaled by its own distance (G is
 // homogeneous of degree −1), so the result does not depend on the length unit; below 1e-5, double.
+// Mutual near field: when the targets are the particle sources themselves (same points, same order)
+// in single precision without gradients, the traversal of the one tree is symmetric (a cell pair
+// and its mirror get the same decision; Dehnen 2002, §3), and a near pair of leaves whose particles
+// all share one δ² is summed once for both directions (Newton's third law: u_i gets w α_j × r and
+// u_j gets w r × α_i with r = x_i − x_j and w = (|r|² + δ²)^{-3/2} shared), 30 instead of 2 × 21
+// vector operations per 16 pairs.
 // Parallelism: target cells below a fixed cut are traversed independently (OpenMP dynamic schedule);
-// every target is written by one task in a fixed order, so results are bitwise identical for any number
-// of threads.
+// every target is written by one task in a fixed order, and the mutual near field runs in a fixed
+// number of chunks whose reverse sums are added in chunk order, so results are bitwise identical for
+// any number of threads.
 #pragma once
 #include <memory>
 
@@ -69,6 +76,7 @@ struct FastSummationStats {
   double theta = 0.0;
   long long m2l = 0;           ///< multipole-to-local translations
   long long p2p_pairs = 0;     ///< near-field source–target pairs
+  long long mutual_pairs = 0;  ///< of which summed for both directions at once (each counted twice)
   double build_s = 0.0;        ///< source tree and multipoles [s]
   double evaluate_s = 0.0;     ///< target tree, traversal, locals and near field [s]
 };

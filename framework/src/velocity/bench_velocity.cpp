@@ -149,10 +149,10 @@ int bench_velocity(const std::vector<std::string>& args) {
                 "\"evaluate_s\": %.4f, \"direct_s\": %.4f, \"direct_sampled\": %s, "
                 "\"sample_size\": %ld, \"rel_l2_error\": %.3e, \"max_error_over_rms\": %.3e, "
                 "\"speedup\": %.1f, \"targets_per_s\": %.4g, \"targets_per_s_per_thread\": %.4g, "
-                "\"m2l\": %lld, \"p2p_pairs\": %lld}",
+                "\"m2l\": %lld, \"p2p_pairs\": %lld, \"mutual_pairs\": %lld}",
                 b.n, b.distribution.c_str(), b.options.tolerance, threads, stats.order, stats.theta,
                 fast_s, stats.build_s, stats.evaluate_s, direct_s, sampled ? "true" : "false", ns,
-                rel_l2, max_rel, direct_s / fast_s, tps, tps / threads, stats.m2l, stats.p2p_pairs);
+                rel_l2, max_rel, direct_s / fast_s, tps, tps / threads, stats.m2l, stats.p2p_pairs, stats.mutual_pairs);
   if (b.json) {
     std::cout << line << "\n";
   } else {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -95,7 +96,8 @@ FastBiotSavart::Impl::Impl(const BiotSavartSources& src, const FastSummationOpti
 template <class LeafFn>
 void FastBiotSavart::Impl::upward(SourceTree& st, LeafFn&& leaf) {
   const int nc = exp.size();
-  st.multipole.assign(st.tree.cells.size() * 3 * nc, 0.0);
+  // Sized without zeroing; each cell zeroes its own multipole in the parallel loop below (cache-hot).
+  st.multipole.resize(st.tree.cells.size() * 3 * nc);
   for (int l = static_cast<int>(st.tree.levels.size()) - 1; l >= 0; --l) {
     const std::vector<int>& cells = st.tree.levels[l];
     const int n = static_cast<int>(cells.size());
@@ -106,6 +108,7 @@ void FastBiotSavart::Impl::upward(SourceTree& st, LeafFn&& leaf) {
       for (int k = 0; k < n; ++k) {
         const Cell& c = st.tree.cells[cells[k]];
         double* M = st.multipole.data() + static_cast<std::size_t>(cells[k]) * 3 * nc;
+        std::fill_n(M, 3 * nc, 0.0);
         if (c.leaf()) {
           leaf(c, M, scratch.data());
           continue;
@@ -148,6 +151,7 @@ void FastBiotSavart::Impl::build_particles(const BiotSavartSources& src) {
   const std::size_t ncell = ptree.tree.cells.size();
   ptree.delta2.assign(ncell, 0.0);
   ptree.clear2.assign(ncell, 0.0);
+  ptree.uniform_d2.assign(ncell, 0.0);
   for (std::size_t c = 0; c < ncell; ++c) {
     const Cell& cell = ptree.tree.cells[c];
     double lo = HUGE_VAL, hi = -HUGE_VAL, sum = 0.0;
@@ -159,6 +163,7 @@ void FastBiotSavart::Impl::build_particles(const BiotSavartSources& src) {
     ptree.delta2[c] = sum / cell.count;
     // Far field with the mean δ²: the relative kernel error ≈ 1.5 Δ/h² stays below the tolerance.
     ptree.clear2[c] = 1.5 * (hi - lo) / set.tolerance;
+    ptree.uniform_d2[c] = lo == hi ? lo : std::numeric_limits<double>::quiet_NaN();
   }
   if (set.single) make_particles_f32();
   upward(ptree, [this](const Cell& c, double* M, double* scratch) {

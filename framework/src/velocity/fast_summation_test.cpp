@@ -167,6 +167,38 @@ TEST(FastSummation, ErrorFallsWithExpansionOrder) {
   }
 }
 
+// The mutual near field (targets = the particles): with θ = 0.05 nearly every pair is near field, so
+// the fast sum is the float near-field kernel against the double oracle. Three core layouts: one δ
+// (every leaf pair mutual), δ and 1.5δ in the two halves of the box (mutual inside each half, one-way
+// across), and δ, 2δ alternating (no leaf has one δ, so nothing is mutual). Float sums with
+// rsqrt_cubed carry ~1e-7 relative rounding (docs/fast_summation.md), so 1e-6 bounds all three.
+TEST(FastSummation, MutualNearFieldMatchesDirectForEveryCoreLayout) {
+  const BiotSavartSources base = velocity::make_distribution("uniform", 6000, 13);
+  FastSummationOptions o;
+  o.theta = 0.05;
+  for (int layout = 0; layout < 3; ++layout) {
+    BiotSavartSources s = base;
+    for (int i = 0; i < s.particle_core.size(); ++i) {
+      if (layout == 1 && s.particle_position(0, i) > 0.5) s.particle_core(i) *= 1.5;
+      if (layout == 2 && i % 2) s.particle_core(i) *= 2.0;
+    }
+    Points u = Points::Zero(3, s.particle_position.cols());
+    FastSummationStats st;
+    fast_biot_savart(s, s.particle_position, u, o, nullptr, &st);
+    EXPECT_LT(rel_l2(u, direct(s, s.particle_position)), 1e-6) << "layout " << layout;
+    // Every disjoint near pair is mutual with one δ; with alternating δ almost none is.
+    const double share = static_cast<double>(st.mutual_pairs) / static_cast<double>(st.p2p_pairs);
+    if (layout == 0) {
+      EXPECT_GT(share, 0.95);
+    } else if (layout == 1) {
+      EXPECT_GT(share, 0.3);
+      EXPECT_LT(share, 0.9);
+    } else {
+      EXPECT_LT(share, 0.01);  // only cells that happen to hold one δ (single particles)
+    }
+  }
+}
+
 TEST(FastSummation, BitwiseDeterministicForAnyThreadCount) {
   const BiotSavartSources s = velocity::make_distribution("wake", 20000, 8);
   const int saved = omp_get_max_threads();

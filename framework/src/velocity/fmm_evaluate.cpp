@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include "velocity/fmm_impl.hpp"
@@ -18,6 +19,36 @@ using velocity::SourceTree;
 namespace {
 
 constexpr int kCutCells = 256;  // target cells traversed independently (fixed, so thread-count free)
+
+// Mutual mode: the deferred near field runs in this many chunks (contiguous runs of cut cells of
+// equal estimated cost), dynamically scheduled; each chunk has its own reverse sums, added in chunk
+// order at the end. Fixed, so every sum is the same for any thread count; 16 chunks let two threads
+// of unequal speed (measured here: one vCPU 13 % slower) finish within a chunk of each other.
+constexpr int kNearChunks = 16;
+
+// The reverse halves of one chunk's mutual pairs, in blocks of kRevBlock tree indices (three rows
+// of kRevBlock doubles each) created and zeroed on first touch: a chunk touches only the
+// neighbourhood of its cells, not the whole index range after them.
+constexpr int kRevBlock = 512;
+struct ReverseSums {
+  std::vector<int> slot;                // per block: its place in pool, −1 while untouched
+  velocity::HugeVector<double> pool;    // room for every block, 3·kRevBlock each; only used ones are touched
+  int used = 0;
+  void reset(int nblocks) {
+    slot.assign(nblocks, -1);
+    // Sized without writing (HugeVector default-initialises), so untouched blocks cost no memory.
+    if (pool.size() < static_cast<std::size_t>(nblocks) * 3 * kRevBlock)
+      pool.resize(static_cast<std::size_t>(nblocks) * 3 * kRevBlock);
+    used = 0;
+  }
+  double* block(int b) {
+    if (slot[b] < 0) {
+      slot[b] = used++;
+      std::fill_n(pool.data() + static_cast<std::size_t>(slot[b]) * 3 * kRevBlock, 3 * kRevBlock, 0.0);
+    }
+    return pool.data() + static_cast<std::size_t>(slot[b]) * 3 * kRevBlock;
+  }
+};
 
 // Traversal state of one task: it owns the target cells below one cut cell and their targets.
 struct Worker {
@@ -35,7 +66,17 @@ struct Worker {
   double log_theta_p1;  // (p + 1) ln θ
   long long direct_pairs;
   std::vector<double> scratch;
-  long long m2l = 0, pairs = 0;
+  long long m2l = 0, pairs = 0, mutual_pairs = 0;
+
+  // Mutual mode (targets are the particle sources themselves, float, velocity only): the traversal of
+  // the particle tree is symmetric (below), so every leaf-leaf near pair (A, B) has its mirror (B, A);
+  // with equal δ² in both leaves the pair is summed once, at the leaf with the smaller begin, for both
+  // directions (Newton's third law), and the particle near field is deferred to a second phase.
+  bool sym = false;
+  const int* cut_index = nullptr;               // per target cell: its cut index, −1 if not a cut cell
+  std::vector<std::vector<int>>* seeds = nullptr;  // top phase: source cells per cut cell
+  std::vector<int>* stream = nullptr;           // deferred particle near field of the current cut cell
+  double cost = 0.0;                            // its estimated cost (one-way pair units)
 
   Worker(const FastBiotSavart::Impl& impl, const Octree& tree, const double* x, const double* y,
          const double* z, double* vel, double* grad, int* slots, double theta, long long direct)
@@ -79,6 +120,7 @@ struct Worker {
   struct Near {
     unsigned long long key;
     int end;
+    int mutual;  // summed for both directions (sym mode, leaf-leaf, equal δ²)
     int seg() const { return static_cast<int>(key >> 62); }
     int t() const { return static_cast<int>((key >> 31) & 0x7FFFFFFFull); }
     int begin() const { return static_cast<int>(key & 0x7FFFFFFFull); }
@@ -101,8 +143,8 @@ struct Worker {
   std::vector<double> acc;
 
   void flush_far() {
+    if (im.set.single) return flush_far_f32();  // sorts by (t, order) itself
     std::stable_sort(far.begin(), far.end(), [](const Far& a, const Far& b) { return a.t < b.t; });
-    if (im.set.single) return flush_far_f32();
     constexpr int W = velocity::Expansion::kBatch;
     const std::size_t n3 = 3 * static_cast<std::size_t>(nc());
     acc.resize(n3 * W);
@@ -176,9 +218,18 @@ struct Worker {
   void p2p(const SourceTree& st, bool seg, const Cell& T, const Cell& S) {
     pairs += static_cast<long long>(T.count) * S.count;
     const auto t = static_cast<unsigned long long>(&T - tt.cells.data());
+    int mutual = 0;
+    // Mutual: disjoint cells (not one inside the other) whose particles share one δ²; the mirror
+    // (S, T) gets the same decision, so the pair is summed once, at the cell with the smaller begin.
+    const bool disjoint = T.begin + T.count <= S.begin || S.begin + S.count <= T.begin;
+    if (sym && !seg && disjoint && st.uniform_d2[t] == st.uniform_d2[&S - st.tree.cells.data()]) {
+      mutual_pairs += static_cast<long long>(T.count) * S.count;
+      if (S.begin < T.begin) return;  // summed with its mirror (S, T), in S's pass
+      mutual = 1;
+    }
     near.push_back({(static_cast<unsigned long long>(seg ? 1 : 0) << 62) | (t << 31) |
                         static_cast<unsigned long long>(S.begin),
-                    S.begin + S.count});
+                    S.begin + S.count, mutual});
   }
 
   // Groups the near list by (kind, target cell) with a stable counting sort in order of first
@@ -211,12 +262,143 @@ struct Worker {
     near.swap(grouped);
   }
 
+  // One-way float particle near field of target cell T from the source ranges.
+  void near_f32(const Cell& T, const velocity::SourceRange* r, int nr) {
+    nb.gather(im.particles_f, r, nr, T.centre);
+    int i = T.begin;
+    for (; i + 4 <= T.begin + T.count; i += 4) {
+      float X[4], Y[4], Z[4];
+      double* ui[4];
+      for (int k = 0; k < 4; ++k) {
+        X[k] = static_cast<float>(tx[i + k] - T.centre[0]);
+        Y[k] = static_cast<float>(ty[i + k] - T.centre[1]);
+        Z[k] = static_cast<float>(tz[i + k] - T.centre[2]);
+        ui[k] = u + 3 * (i + k);
+      }
+      velocity::p2p_particles_f32_x4(nb, X, Y, Z, ui);
+    }
+    for (; i < T.begin + T.count; ++i)
+      velocity::p2p_particles_f32(nb, static_cast<float>(tx[i] - T.centre[0]),
+                                  static_cast<float>(ty[i] - T.centre[1]),
+                                  static_cast<float>(tz[i] - T.centre[2]), u + 3 * i);
+  }
+
+  // Mutual float near field of leaf T with the source ranges (leaves with T's δ², after T in tree
+  // order): T's targets get their velocity, and the sources' velocity from T's particles is added
+  // to the chunk's reverse sums rs (or, in the serial top phase, rs = null, straight to u).
+  velocity::NearBufferF32 nbm;
+  ReverseSums* rs = nullptr;
+  velocity::HugeVector<float> tgt, fscr, vrow;
+  void near_mutual_f32(const Cell& T, const velocity::SourceRange* r, int nr) {
+    nbm.gather(im.particles_f, r, nr, T.centre);
+    const int n = T.count;
+    const std::size_t n16 = (static_cast<std::size_t>(n) + 15) & ~static_cast<std::size_t>(15);
+    if (tgt.size() < 6 * n16) tgt.resize(6 * n16);
+    if (fscr.size() < 48 * static_cast<std::size_t>(n)) fscr.resize(48 * static_cast<std::size_t>(n));
+    if (vrow.size() < 3 * static_cast<std::size_t>(nbm.n)) vrow.resize(3 * static_cast<std::size_t>(nbm.n));
+    float* X = tgt.data();
+    float* Y = X + n16;
+    float* Z = Y + n16;
+    float* QX = Z + n16;
+    float* QY = QX + n16;
+    float* QZ = QY + n16;
+    const velocity::ParticleF32& f = im.particles_f;
+    for (int k = 0; k < n; ++k) {
+      const int i = T.begin + k;
+      X[k] = static_cast<float>(tx[i] - T.centre[0]);
+      Y[k] = static_cast<float>(ty[i] - T.centre[1]);
+      Z[k] = static_cast<float>(tz[i] - T.centre[2]);
+      QX[k] = f.ax[i];
+      QY[k] = f.ay[i];
+      QZ[k] = f.az[i];
+    }
+    float* wx = vrow.data();
+    float* wy = wx + nbm.n;
+    float* wz = wy + nbm.n;
+    velocity::p2p_particles_f32_mutual(nbm, X, Y, Z, QX, QY, QZ, n, u + 3 * T.begin, wx, wy, wz,
+                                       fscr.data());
+    int k = 0;
+    for (int q = 0; q < nr; ++q) {
+      const int j0 = r[q].begin, len = r[q].end - r[q].begin;
+      if (!rs) {
+        for (int j = 0; j < len; ++j) {
+          double* uj = u + 3 * static_cast<std::size_t>(j0 + j);
+          uj[0] += kInvFourPi * static_cast<double>(wx[k + j]);
+          uj[1] += kInvFourPi * static_cast<double>(wy[k + j]);
+          uj[2] += kInvFourPi * static_cast<double>(wz[k + j]);
+        }
+      } else {
+        for (int j = 0; j < len;) {
+          const int idx = j0 + j, off = idx % kRevBlock, n_in = std::min(len - j, kRevBlock - off);
+          double* b = rs->block(idx / kRevBlock) + off;
+          const float* ax = wx + k + j;
+          const float* ay = wy + k + j;
+          const float* az = wz + k + j;
+#pragma omp simd
+          for (int t = 0; t < n_in; ++t) {
+            b[t] += kInvFourPi * static_cast<double>(ax[t]);
+            b[kRevBlock + t] += kInvFourPi * static_cast<double>(ay[t]);
+            b[2 * kRevBlock + t] += kInvFourPi * static_cast<double>(az[t]);
+          }
+          j += n_in;
+        }
+      }
+      k += len;
+    }
+  }
+
+  // Deferred mode: the particle group near[a, b) of target cell t goes to the stream as
+  // (t, n_one_way, n_mutual, one-way ranges, mutual ranges), contiguous ranges merged.
+  std::vector<velocity::SourceRange> mruns;
+  void defer(std::size_t a, std::size_t b, int t) {
+    runs.clear();
+    mruns.clear();
+    long long one = 0, mut = 0;
+    for (std::size_t i = a; i < b; ++i) {
+      auto& R = near[i].mutual ? mruns : runs;
+      (near[i].mutual ? mut : one) += near[i].end - near[i].begin();
+      if (!R.empty() && R.back().end == near[i].begin())
+        R.back().end = near[i].end;
+      else
+        R.push_back({near[i].begin(), near[i].end});
+    }
+    std::vector<int>& o = *stream;
+    o.push_back(t);
+    o.push_back(static_cast<int>(runs.size()));
+    o.push_back(static_cast<int>(mruns.size()));
+    for (const auto& r : runs) o.insert(o.end(), {r.begin, r.end});
+    for (const auto& r : mruns) o.insert(o.end(), {r.begin, r.end});
+    // Measured per pair: the mutual kernel costs ~1.45 one-way passes (30 against 21 operations).
+    cost += static_cast<double>(tt.cells[t].count) * (static_cast<double>(one) + 1.45 * mut);
+  }
+
+  // Second phase of mutual mode: the deferred near field of one cut cell.
+  void near_phase(const std::vector<int>& o) {
+    for (std::size_t p = 0; p < o.size();) {
+      const Cell& T = tt.cells[o[p]];
+      const int n1 = o[p + 1], n2 = o[p + 2];
+      p += 3;
+      runs.resize(n1);
+      for (int q = 0; q < n1; ++q, p += 2) runs[q] = {o[p], o[p + 1]};
+      mruns.resize(n2);
+      for (int q = 0; q < n2; ++q, p += 2) mruns[q] = {o[p], o[p + 1]};
+      if (n1 > 0) near_f32(T, runs.data(), n1);
+      if (n2 > 0) near_mutual_f32(T, mruns.data(), n2);
+    }
+  }
+
   void flush_near() {
     group_near();
     for (std::size_t a = 0; a < near.size();) {
       std::size_t b = a;
       runs.clear();
       const unsigned long long group = near[a].key >> 31;
+      if (stream && near[a].seg() == 0) {
+        while (b < near.size() && (near[b].key >> 31) == group) ++b;
+        defer(a, b, near[a].t());
+        a = b;
+        continue;
+      }
       for (; b < near.size() && (near[b].key >> 31) == group; ++b) {
         if (!runs.empty() && runs.back().end == near[b].begin())
           runs.back().end = near[b].end;
@@ -227,23 +409,7 @@ struct Worker {
       const bool seg = near[a].seg() != 0;
       const int nr = static_cast<int>(runs.size());
       if (!seg && !g && im.set.single) {
-        nb.gather(im.particles_f, runs.data(), nr, T.centre);
-        int i = T.begin;
-        for (; i + 4 <= T.begin + T.count; i += 4) {
-          float X[4], Y[4], Z[4];
-          double* ui[4];
-          for (int k = 0; k < 4; ++k) {
-            X[k] = static_cast<float>(tx[i + k] - T.centre[0]);
-            Y[k] = static_cast<float>(ty[i + k] - T.centre[1]);
-            Z[k] = static_cast<float>(tz[i + k] - T.centre[2]);
-            ui[k] = u + 3 * (i + k);
-          }
-          velocity::p2p_particles_f32_x4(nb, X, Y, Z, ui);
-        }
-        for (; i < T.begin + T.count; ++i)
-          velocity::p2p_particles_f32(nb, static_cast<float>(tx[i] - T.centre[0]),
-                                      static_cast<float>(ty[i] - T.centre[1]),
-                                      static_cast<float>(tz[i] - T.centre[2]), u + 3 * i);
+        near_f32(T, runs.data(), nr);
         a = b;
         continue;
       }
@@ -269,6 +435,7 @@ struct Worker {
   }
 
   void traverse(const SourceTree& st, bool seg, int t, int s) {
+    if (seeds && cut_index[t] >= 0) return (*seeds)[cut_index[t]].push_back(s);
     const Cell& T = tt.cells[t];
     const Cell& S = st.tree.cells[s];
     if (static_cast<long long>(T.count) * S.count <= direct_pairs) return p2p(st, seg, T, S);
@@ -278,7 +445,8 @@ struct Worker {
     const double sum_r = T.radius + S.radius;
     if (sum_r * sum_r < theta2 * d2) {
       const double h = std::sqrt(d2) - sum_r;
-      if (h * h >= st.clear2[s]) {
+      // Symmetric mode: the clearance of both cells (the target cell is a source cell too).
+      if (h * h >= (sym && !seg ? std::max(st.clear2[s], st.clear2[t]) : st.clear2[s])) {
         const std::size_t n3 = 3 * static_cast<std::size_t>(nc());
         const bool f = im.set.single;
         // Variable order: the truncation error of a pair with ratio ρ = (R_T + R_S)/d falls like
@@ -302,11 +470,68 @@ struct Worker {
       }
     }
     if (T.leaf() && S.leaf()) return p2p(st, seg, T, S);
+    if (sym && !seg) {
+      // Symmetric rules, so that the pairs visited from (root, root) are closed under (T, S) → (S, T):
+      // a cell with itself splits into all ordered pairs of its children; otherwise the non-leaf,
+      // or the larger radius, or on a tie the smaller index, is split (a function of the unordered pair).
+      if (t == s) {
+        for (int a = T.child; a < T.child + T.nchild; ++a)
+          for (int b = T.child; b < T.child + T.nchild; ++b) traverse(st, seg, a, b);
+        return;
+      }
+      const bool split_t =
+          S.leaf() || (!T.leaf() && (T.radius > S.radius || (T.radius == S.radius && t < s)));
+      if (split_t)
+        for (int c = T.child; c < T.child + T.nchild; ++c) traverse(st, seg, c, s);
+      else
+        for (int c = S.child; c < S.child + S.nchild; ++c) traverse(st, seg, t, c);
+      return;
+    }
     if (S.leaf() || (!T.leaf() && T.radius >= S.radius)) {
       for (int c = T.child; c < T.child + T.nchild; ++c) traverse(st, seg, c, s);
     } else {
       for (int c = S.child; c < S.child + S.nchild; ++c) traverse(st, seg, t, c);
     }
+  }
+
+  // Top phase of mutual mode: Lbuf for the cells above the cut and the cut cells themselves.
+  void begin_top() {
+    int cells = 0;
+    std::vector<int>& stack = cut_stack;
+    stack.assign(1, 0);
+    while (!stack.empty()) {
+      const Cell& C = tt.cells[stack.back()];
+      const bool is_cut = cut_index[stack.back()] >= 0;
+      stack.pop_back();
+      ++cells;
+      if (!is_cut)
+        for (int c = C.child; c < C.child + C.nchild; ++c) stack.push_back(c);
+    }
+    const std::size_t need = static_cast<std::size_t>(cells) * 3 * nc();
+    if (Lbuf.size() < need) Lbuf.resize(need);
+    nslot = 0;
+  }
+  // Top phase: L2L from the cells above the cut down to the cut cells (no L2P: no leaf is above it).
+  void downward_top(int t) {
+    if (cut_index[t] >= 0) return;
+    const Cell& T = tt.cells[t];
+    if (slot[t] >= 0) l2l_to_children(t);
+    for (int c = T.child; c < T.child + T.nchild; ++c) downward_top(c);
+  }
+
+  // Shifts the local of non-leaf t into its children's locals (allocating them).
+  void l2l_to_children(int t) {
+    const Cell& T = tt.cells[t];
+    double* child[8];
+    double dx[8], dy[8], dz[8];
+    for (int i = 0; i < T.nchild; ++i) {
+      const Cell& C = tt.cells[T.child + i];
+      child[i] = local(T.child + i);
+      dx[i] = C.centre[0] - T.centre[0];
+      dy[i] = C.centre[1] - T.centre[1];
+      dz[i] = C.centre[2] - T.centre[2];
+    }
+    im.exp.l2l_children(local(t), dx, dy, dz, T.nchild, child, l2l_scratch.data());
   }
 
   // Pushes locals down the subtree of t and evaluates them at the leaves' targets.
@@ -318,16 +543,7 @@ struct Worker {
     }
     const double* Lt = local(t);
     if (!T.leaf()) {
-      double* child[8];
-      double dx[8], dy[8], dz[8];
-      for (int i = 0; i < T.nchild; ++i) {
-        const Cell& C = tt.cells[T.child + i];
-        child[i] = local(T.child + i);
-        dx[i] = C.centre[0] - T.centre[0];
-        dy[i] = C.centre[1] - T.centre[1];
-        dz[i] = C.centre[2] - T.centre[2];
-      }
-      im.exp.l2l_children(Lt, dx, dy, dz, T.nchild, child, l2l_scratch.data());
+      l2l_to_children(t);
       for (int c = T.child; c < T.child + T.nchild; ++c) downward(c);
       return;
     }
@@ -431,27 +647,117 @@ void FastBiotSavart::Impl::evaluate(PointsIn targets, PointsOut velocity, Gradie
   velocity::HugeVector<int> slot(tt.cells.size(), -1);
   const std::vector<int> cut = cut_cells(tt);
   const int ncut = static_cast<int>(cut.size());
-  long long m2l = 0, pairs = 0;
+  long long m2l = 0, pairs = 0, mutual_pairs = 0;
   // A cell pair is summed directly when that costs less than its M2L. Measured per thread at p = 9
   // (AVX-512, fifth session): a float M2L in batches of 16 costs 0.33–0.42 µs and a float near-field
   // pair 0.13–0.16 ns, so one M2L ≈ m2l_cost()/2 pairs (also measured best at 1e5 and 1e6); in
   // double (8 lanes each) one M2L ≈ m2l_cost()/5 pairs.
   const long long direct_pairs = set.single ? exp.m2l_cost() / 2 : exp.m2l_cost() / 5;
-#pragma omp parallel reduction(+ : m2l, pairs)
+  // Mutual mode (targets are the particles, float, velocity only): a serial top phase traverses
+  // from (root, root) with the symmetric rules until the target is a cut cell, which seeds that cut
+  // cell's task; its M2L into the cells above the cut are pushed down to the cut cells. The tasks
+  // defer their particle near field, which a second phase evaluates over contiguous runs of cut
+  // cells split by estimated cost into kNearChunks chunks; the reverse halves of mutual pairs go to
+  // each chunk's own block-sparse sums, added in chunk order at the end. The split and every sum
+  // are independent of the thread count.
+  const bool mutual = same && set.single && !gradient;
+  const std::size_t n3 = 3 * static_cast<std::size_t>(exp.size());
+  std::vector<int> cut_index;
+  std::vector<std::vector<int>> seeds, streams;
+  std::vector<double> cut_local, cost;
+  std::vector<char> has_local;
+  if (mutual) {
+    cut_index.assign(tt.cells.size(), -1);
+    for (int k = 0; k < ncut; ++k) cut_index[cut[k]] = k;
+    seeds.resize(ncut);
+    streams.resize(ncut);
+    cost.assign(ncut, 0.0);
+    has_local.assign(ncut, 0);
+    Worker top(*this, tt, tx, ty, tz, u.data(), nullptr, slot.data(), set.theta, direct_pairs);
+    top.sym = true;
+    top.cut_index = cut_index.data();
+    top.seeds = &seeds;
+    top.begin_top();
+    top.traverse(ptree, false, 0, 0);
+    top.flush_far();
+    // Near pairs with a target above the cut (cells of few particles), before the tasks: the
+    // reverse halves of their mutual pairs go straight into u (this phase is serial).
+    std::vector<int> top_stream;
+    top.stream = &top_stream;
+    top.flush_near();
+    top.near_phase(top_stream);
+    top.downward_top(0);
+    cut_local.resize(ncut * n3);
+    for (int k = 0; k < ncut; ++k) {
+      if (slot[cut[k]] < 0) continue;
+      has_local[k] = 1;
+      std::copy_n(top.local(cut[k]), n3, cut_local.data() + k * n3);
+    }
+    std::fill(slot.begin(), slot.end(), -1);
+    m2l += top.m2l;
+    pairs += top.pairs;
+    mutual_pairs += top.mutual_pairs;
+  }
+  std::vector<ReverseSums> rev(mutual ? kNearChunks : 0);
+  std::vector<int> bound;
+  const int nblock = (m + kRevBlock - 1) / kRevBlock;
+#pragma omp parallel reduction(+ : m2l, pairs, mutual_pairs)
   {
     Worker w(*this, tt, tx, ty, tz, u.data(), gradient ? g.data() : nullptr, slot.data(), set.theta,
              direct_pairs);
+    w.sym = mutual;
 #pragma omp for schedule(dynamic, 1)
     for (int k = 0; k < ncut; ++k) {
       w.begin_cut(cut[k]);
-      if (!ptree.empty()) w.traverse(ptree, false, cut[k], 0);
+      if (mutual) {
+        if (has_local[k]) std::copy_n(cut_local.data() + k * n3, n3, w.local(cut[k]));
+        w.stream = &streams[k];
+        w.cost = 0.0;
+        for (int s : seeds[k]) w.traverse(ptree, false, cut[k], s);
+      } else if (!ptree.empty()) {
+        w.traverse(ptree, false, cut[k], 0);
+      }
       if (!stree.empty()) w.traverse(stree, true, cut[k], 0);
       w.flush_far();
       w.flush_near();
       w.downward(cut[k]);
+      if (mutual) cost[k] = w.cost + 1.0;
+    }
+    if (mutual) {
+#pragma omp single
+      {
+        // Contiguous runs of cut cells of about equal estimated cost (deterministic).
+        double total = 0.0;
+        for (double c : cost) total += c;
+        bound.assign(kNearChunks + 1, ncut);
+        bound[0] = 0;
+        double run = 0.0;
+        int next = 1;
+        for (int k = 0; k < ncut && next < kNearChunks; ++k) {
+          run += cost[k];
+          while (next < kNearChunks && run >= total * next / kNearChunks) bound[next++] = k + 1;
+        }
+      }
+#pragma omp for schedule(dynamic, 1)
+      for (int c = 0; c < kNearChunks; ++c) {
+        rev[c].reset(nblock);
+        w.rs = &rev[c];
+        for (int k = bound[c]; k < bound[c + 1]; ++k) w.near_phase(streams[k]);
+      }
+#pragma omp for schedule(static)
+      for (int b = 0; b < nblock; ++b) {
+        const int i0 = b * kRevBlock, i1 = std::min(m, i0 + kRevBlock);
+        for (int c = 0; c < kNearChunks; ++c) {
+          if (rev[c].slot[b] < 0) continue;
+          const double* v = rev[c].pool.data() + static_cast<std::size_t>(rev[c].slot[b]) * 3 * kRevBlock;
+          for (int i = i0; i < i1; ++i)
+            for (int d = 0; d < 3; ++d) u[3 * i + d] += v[d * kRevBlock + i - i0];
+        }
+      }
     }
     m2l += w.m2l;
     pairs += w.pairs;
+    mutual_pairs += w.mutual_pairs;
   }
   // order is a permutation: every column is written by one iteration.
 #pragma omp parallel for schedule(static)
@@ -466,6 +772,7 @@ void FastBiotSavart::Impl::evaluate(PointsIn targets, PointsOut velocity, Gradie
     stats->theta = set.theta;
     stats->m2l = m2l;
     stats->p2p_pairs = pairs;
+    stats->mutual_pairs = mutual_pairs;
     stats->evaluate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 }

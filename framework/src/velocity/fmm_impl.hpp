@@ -35,6 +35,9 @@ struct SourceTree {
   std::vector<double> scale;      ///< R per cell (multipole_f = M_n / R^{|n|})
   std::vector<double> delta2;     ///< far-field δ² per cell (mean over its particles; 0 for segments)
   std::vector<double> clear2;     ///< minimum squared clearance for the far field, per cell
+  /// δ² of the cell's particles where they all have the same δ², NaN otherwise (particles only):
+  /// two leaves with equal values may be summed mutually (the kernel is then symmetric).
+  std::vector<double> uniform_d2;
   bool empty() const { return tree.cells.empty(); }
 };
 

@@ -10,10 +10,15 @@
 //    FMM every step with similar sizes reuses warm memory instead of faulting it in again;
 //  - smaller blocks use operator new, aligned to 64 bytes (one cache line, one AVX-512 vector) so that
 //    SIMD rows never straddle lines.
-// The vector that owns the memory still value-initialises it.
+// resize() without a value default-initialises: trivial types (coordinates, multipoles, indices) are
+// left unwritten, as every user fills what it sized (the serial value-initialisation had been ~3 ms of
+// a 140 ms build + evaluation at N = 1e5: 35 MB of memset on one thread). resize(n, v), assign and
+// the fill constructor still write their value.
 #pragma once
 #include <cstddef>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace rotorlab::velocity {
@@ -40,6 +45,15 @@ struct HugePageAllocator {
       ::operator delete(p, std::align_val_t(64));
     else
       large_block_free(p, bytes);
+  }
+  /// Default-initialisation for resize(n) (no zeroing of trivial types).
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }

@@ -22,7 +22,7 @@ struct ParticleSoA {
   HugeVector<double> x, y, z, ax, ay, az, d2;
   int size() const { return static_cast<int>(x.size()); }
   void resize(int n) {
-    for (auto* v : {&x, &y, &z, &ax, &ay, &az, &d2}) v->assign(n, 0.0);
+    for (auto* v : {&x, &y, &z, &ax, &ay, &az, &d2}) v->resize(n);  // make_particles writes all
   }
 };
 
@@ -299,6 +299,87 @@ inline void p2p_particles_f32_x4(const NearBufferF32& b, const float* X, const f
     for (int c = 0; c < 3; ++c) u[k][c] += kInvFourPi * sum[k][c];
 #else
   for (int k = 0; k < 4; ++k) p2p_particles_f32(b, X[k], Y[k], Z[k], u[k]);
+#endif
+}
+
+/// Mutual near field of n targets and the particles in b, for targets that are particles of the
+/// same set with the same δ² as every particle of b (so the regularised kernel is symmetric):
+/// with r = x_i − x_j and w = (|r|² + δ²)^{−3/2} computed once per pair,
+///   u_i += (1/4π) Σ_j w α_j × r      (the velocity of b at target i, as p2p_particles_f32),
+///   v_j  = Σ_i w r × α_i              (target i's velocity at particle j, without the 1/4π),
+/// which is Newton's third law for the vortex-particle velocity: 30 operations per 16 pairs for
+/// both directions against 2 × 21 for two one-way passes. X, Y, Z are relative to b's centre and
+/// QX, QY, QZ are the targets' strengths; v (3 rows of b.n floats, 64-byte aligned) is overwritten.
+/// F is scratch of 48·n floats (64-byte aligned). Target sums are carried in float over blocks of
+/// 512 sources and then added in double (as p2p_particles_f32); each v_j is a float sum over the
+/// n ≤ a leaf's targets.
+inline void p2p_particles_f32_mutual(const NearBufferF32& b, const float* X, const float* Y,
+                                     const float* Z, const float* QX, const float* QY,
+                                     const float* QZ, int n, double* u, float* vx, float* vy,
+                                     float* vz, float* F) {
+#if defined(__AVX512F__)
+  const __m512 c15 = _mm512_set1_ps(1.5f), c25 = _mm512_set1_ps(2.5f);
+  const __m512 zero = _mm512_setzero_ps();
+  for (int j0 = 0; j0 < b.n; j0 += 512) {
+    const int j1 = std::min(b.n, j0 + 512);
+    for (int i = 0; i < 3 * n; ++i) _mm512_store_ps(F + 16 * i, zero);
+    for (int j = j0; j < j1; j += 16) {
+      const __m512 sx = _mm512_load_ps(b.x.data() + j), sy = _mm512_load_ps(b.y.data() + j),
+                   sz = _mm512_load_ps(b.z.data() + j), sd = _mm512_load_ps(b.d2.data() + j);
+      const __m512 px = _mm512_load_ps(b.ax.data() + j), py = _mm512_load_ps(b.ay.data() + j),
+                   pz = _mm512_load_ps(b.az.data() + j);
+      __m512 rx = zero, ry = zero, rz = zero;
+      for (int i = 0; i < n; ++i) {
+        const __m512 dx = _mm512_sub_ps(_mm512_set1_ps(X[i]), sx);
+        const __m512 dy = _mm512_sub_ps(_mm512_set1_ps(Y[i]), sy);
+        const __m512 dz = _mm512_sub_ps(_mm512_set1_ps(Z[i]), sz);
+        const __m512 r2 = _mm512_fmadd_ps(dx, dx, _mm512_fmadd_ps(dy, dy, _mm512_fmadd_ps(dz, dz, sd)));
+        const __m512 w = rsqrt_cubed(r2, zero, c15, c25);
+        float* f = F + 48 * i;
+        _mm512_store_ps(f, _mm512_fmadd_ps(_mm512_fmsub_ps(py, dz, _mm512_mul_ps(pz, dy)), w,
+                                           _mm512_load_ps(f)));
+        _mm512_store_ps(f + 16, _mm512_fmadd_ps(_mm512_fmsub_ps(pz, dx, _mm512_mul_ps(px, dz)), w,
+                                                _mm512_load_ps(f + 16)));
+        _mm512_store_ps(f + 32, _mm512_fmadd_ps(_mm512_fmsub_ps(px, dy, _mm512_mul_ps(py, dx)), w,
+                                                _mm512_load_ps(f + 32)));
+        const __m512 qx = _mm512_set1_ps(QX[i]), qy = _mm512_set1_ps(QY[i]),
+                     qz = _mm512_set1_ps(QZ[i]);
+        rx = _mm512_fmadd_ps(_mm512_fmsub_ps(dy, qz, _mm512_mul_ps(dz, qy)), w, rx);
+        ry = _mm512_fmadd_ps(_mm512_fmsub_ps(dz, qx, _mm512_mul_ps(dx, qz)), w, ry);
+        rz = _mm512_fmadd_ps(_mm512_fmsub_ps(dx, qy, _mm512_mul_ps(dy, qx)), w, rz);
+      }
+      _mm512_store_ps(vx + j, rx);
+      _mm512_store_ps(vy + j, ry);
+      _mm512_store_ps(vz + j, rz);
+    }
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c)
+        u[3 * i + c] += kInvFourPi * static_cast<double>(_mm512_reduce_add_ps(_mm512_load_ps(F + 48 * i + 16 * c)));
+  }
+#else
+  (void)F;
+  for (int j0 = 0; j0 < b.n; j0 += 512) {
+    const int j1 = std::min(b.n, j0 + 512);
+    for (int j = j0; j < j1; ++j) vx[j] = vy[j] = vz[j] = 0.0f;
+    for (int i = 0; i < n; ++i) {
+      float sx = 0.0f, sy = 0.0f, sz = 0.0f;
+      for (int j = j0; j < j1; ++j) {
+        const float dx = X[i] - b.x[j], dy = Y[i] - b.y[j], dz = Z[i] - b.z[j];
+        const float r2 = dx * dx + dy * dy + dz * dz + b.d2[j];
+        const float inv = r2 > 0.0f ? 1.0f / std::sqrt(r2) : 0.0f;
+        const float w = inv * inv * inv;
+        sx += (b.ay[j] * dz - b.az[j] * dy) * w;
+        sy += (b.az[j] * dx - b.ax[j] * dz) * w;
+        sz += (b.ax[j] * dy - b.ay[j] * dx) * w;
+        vx[j] += (dy * QZ[i] - dz * QY[i]) * w;
+        vy[j] += (dz * QX[i] - dx * QZ[i]) * w;
+        vz[j] += (dx * QY[i] - dy * QX[i]) * w;
+      }
+      u[3 * i] += kInvFourPi * sx;
+      u[3 * i + 1] += kInvFourPi * sy;
+      u[3 * i + 2] += kInvFourPi * sz;
+    }
+  }
 #endif
 }
 
