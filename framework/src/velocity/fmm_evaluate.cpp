@@ -197,9 +197,13 @@ struct Worker {
         const bool first = b == a;
         const float* M[W];
         double rs[W], rx[W], ry[W], rz[W], d2[W];
-        const int order = far[b].order;  // batches never mix orders (sorted by order within t)
+        // Batches take the next W interactions of t (sorted by order, highest first) and run at the
+        // order of their first: a lane whose pair needs less is summed to a higher order than it
+        // needs (more accurate), and a target cell needs ⌈n/W⌉ batches instead of one partial batch
+        // per order (measured at 1e5: q = 8 and 7 batches had held 7.0 and 6.4 of 16 lanes).
+        const int order = far[b].order;
         int k = 0;
-        for (; k < W && b < e && far[b].order == order; ++k, ++b) {
+        for (; k < W && b < e; ++k, ++b) {
           M[k] = far[b].Mf;
           rs[k] = far[b].rs;
           rx[k] = far[b].rx;
