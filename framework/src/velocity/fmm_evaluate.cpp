@@ -31,18 +31,19 @@ constexpr int kNearChunks = 16;
 // neighbourhood of its cells, not the whole index range after them.
 constexpr int kRevBlock = 512;
 struct ReverseSums {
-  std::vector<int> slot;                // per block: its place in pool, −1 while untouched
-  velocity::HugeVector<double> pool;    // room for every block, 3·kRevBlock each; only used ones are touched
+  std::vector<int> slot;              // per block: its place in pool, −1 while untouched
+  velocity::HugeVector<double> pool;  // 3·kRevBlock per touched block, grown by doubling
   int used = 0;
   void reset(int nblocks) {
     slot.assign(nblocks, -1);
-    // Sized without writing (HugeVector default-initialises), so untouched blocks cost no memory.
-    if (pool.size() < static_cast<std::size_t>(nblocks) * 3 * kRevBlock)
-      pool.resize(static_cast<std::size_t>(nblocks) * 3 * kRevBlock);
     used = 0;
   }
   double* block(int b) {
     if (slot[b] < 0) {
+      const std::size_t need = static_cast<std::size_t>(used + 1) * 3 * kRevBlock;
+      // Not sized for every block up front: 16 pools of 3·N doubles took the large blocks that
+      // the velocity array then had to fault in afresh (44 ms per evaluation at N = 1e6).
+      if (pool.size() < need) pool.resize(std::max(need, 2 * pool.size()));
       slot[b] = used++;
       std::fill_n(pool.data() + static_cast<std::size_t>(slot[b]) * 3 * kRevBlock, 3 * kRevBlock, 0.0);
     }
@@ -622,6 +623,10 @@ void FastBiotSavart::Impl::evaluate(PointsIn targets, PointsOut velocity, Gradie
     int differ = 0;
 #pragma omp parallel for schedule(static) reduction(+ : differ)
     for (int i = 0; i < m; ++i) {
+      // Tree order reads the targets at random: prefetch ahead (14 ms → a few at N = 1e6).
+      if (i + 16 < m)
+        __builtin_prefetch(targets.data() + static_cast<std::ptrdiff_t>(ptree.tree.order[i + 16]) *
+                                                targets.outerStride());
       const int j = ptree.tree.order[i];
       differ += !(targets(0, j) == particles.x[i] && targets(1, j) == particles.y[i] &&
                   targets(2, j) == particles.z[i]);
@@ -646,7 +651,9 @@ void FastBiotSavart::Impl::evaluate(PointsIn targets, PointsOut velocity, Gradie
   const double* tx = same ? particles.x.data() : ox.data();
   const double* ty = same ? particles.y.data() : oy.data();
   const double* tz = same ? particles.z.data() : oz.data();
-  velocity::HugeVector<double> u(3 * static_cast<std::size_t>(m), 0.0);
+  velocity::HugeVector<double> u(3 * static_cast<std::size_t>(m));  // zeroed in parallel:
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < m; ++i) u[3 * i] = u[3 * i + 1] = u[3 * i + 2] = 0.0;
   velocity::HugeVector<double> g(gradient ? 9 * static_cast<std::size_t>(m) : 0, 0.0);
   velocity::HugeVector<int> slot(tt.cells.size(), -1);
   const std::vector<int> cut = cut_cells(tt);
@@ -668,7 +675,8 @@ void FastBiotSavart::Impl::evaluate(PointsIn targets, PointsOut velocity, Gradie
   const std::size_t n3 = 3 * static_cast<std::size_t>(exp.size());
   std::vector<int> cut_index;
   std::vector<std::vector<int>> seeds, streams;
-  std::vector<double> cut_local, cost;
+  velocity::HugeVector<double> cut_local;  // sized without zeroing: only cut cells with a local are written
+  std::vector<double> cost;
   std::vector<char> has_local;
   if (mutual) {
     cut_index.assign(tt.cells.size(), -1);
@@ -766,6 +774,8 @@ void FastBiotSavart::Impl::evaluate(PointsIn targets, PointsOut velocity, Gradie
   // order is a permutation: every column is written by one iteration.
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < m; ++i) {
+    if (i + 16 < m)
+      __builtin_prefetch(velocity.data() + static_cast<std::ptrdiff_t>(tt.order[i + 16]) * velocity.outerStride(), 1);
     const int j = tt.order[i];
     for (int k = 0; k < 3; ++k) velocity(k, j) += u[3 * i + k];
     if (gradient)
