@@ -152,6 +152,7 @@ void FastBiotSavart::Impl::build_particles(const BiotSavartSources& src) {
   ptree.delta2.assign(ncell, 0.0);
   ptree.clear2.assign(ncell, 0.0);
   ptree.uniform_d2.assign(ncell, 0.0);
+#pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t c = 0; c < ncell; ++c) {
     const Cell& cell = ptree.tree.cells[c];
     double lo = HUGE_VAL, hi = -HUGE_VAL, sum = 0.0;
@@ -185,6 +186,7 @@ void FastBiotSavart::Impl::make_particles_f32() {
   const auto& cells = ptree.tree.cells;
   std::vector<int> anchor_slot(cells.size(), -1), path;
   std::vector<std::pair<int, int>> stack{{0, 0}};  // (cell, depth)
+  std::vector<std::pair<int, int>> leaves;         // (leaf, anchor slot) in depth-first order
   while (!stack.empty()) {
     const auto [c, depth] = stack.back();
     stack.pop_back();
@@ -200,9 +202,17 @@ void FastBiotSavart::Impl::make_particles_f32() {
       anchor_slot[a] = static_cast<int>(f.anchor.size() / 3);
       for (int k = 0; k < 3; ++k) f.anchor.push_back(cells[a].centre[k]);
     }
-    const double* ac = cells[a].centre;
+    leaves.push_back({c, anchor_slot[a]});
+  }
+  // The per-particle part in parallel (leaves are disjoint ranges).
+  const int nleaf = static_cast<int>(leaves.size());
+#pragma omp parallel for schedule(static)
+  for (int q = 0; q < nleaf; ++q) {
+    const Cell& C = cells[leaves[q].first];
+    const int id = leaves[q].second;
+    const double* ac = f.anchor.data() + 3 * id;
     for (int i = C.begin; i < C.begin + C.count; ++i) {
-      f.anchor_id[i] = anchor_slot[a];
+      f.anchor_id[i] = id;
       f.x[i] = static_cast<float>(particles.x[i] - ac[0]);
       f.y[i] = static_cast<float>(particles.y[i] - ac[1]);
       f.z[i] = static_cast<float>(particles.z[i] - ac[2]);
