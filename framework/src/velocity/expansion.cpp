@@ -744,7 +744,7 @@ void Expansion::m2l_batch_f32(const float* const* Mf, const double* RS, const do
   }
 }
 
-void Expansion::m2l_reduce_f32(const float* acc, double R, double* L) const {
+void Expansion::m2l_reduce_f32(const float* acc, double R, double* L, bool assign) const {
   constexpr int W = kBatchF32;
   double inv_r[17];
   inv_r[0] = 1.0 / R;
@@ -763,7 +763,7 @@ void Expansion::m2l_reduce_f32(const float* acc, double R, double* L) const {
       s += (static_cast<double>(a[l]) + a[l + 1]) + (static_cast<double>(a[l + 2]) + a[l + 3]);
 #endif
     const int m = j % n_;
-    L[j] += sign_[m] * inv_r[deg_[m]] * s;
+    L[j] = (assign ? 0.0 : L[j]) + sign_[m] * inv_r[deg_[m]] * s;
   }
 }
 

@@ -101,7 +101,8 @@ class ROTORLAB_API Expansion {  // exported for the unit tests
                      const double* rz, const double* d2, int count, double R, int order,
                      float* acc, float* scratch, bool first = false) const;
   /// L += (−1)^{|m|} R^{−|m|−1} Σ_l acc (lane sums in a fixed order, in double).
-  void m2l_reduce_f32(const float* acc, double R, double* L) const;
+  /// assign: L is written instead of added to (a fresh local, so it need not be zeroed first).
+  void m2l_reduce_f32(const float* acc, double R, double* L, bool assign = false) const;
   /// Number of multiply–adds in one M2L (for the P2P/M2L cost balance).
   long long m2l_cost() const { return m2l_cost_; }
 

@@ -214,7 +214,10 @@ struct Worker {
         }
         im.exp.m2l_batch_f32(M, rs, rx, ry, rz, d2, k, R, order, acc, scratch_f.data(), first);
       }
-      im.exp.m2l_reduce_f32(acc, R, local(t));
+      // A cell's first local contribution writes its local (no zero fill of 3·size() doubles).
+      const bool fresh = slot[t] < 0;
+      if (fresh) slot[t] = nslot++;
+      im.exp.m2l_reduce_f32(acc, R, Lbuf.data() + slot[t] * 3 * static_cast<std::size_t>(nc()), fresh);
       a = e;
     }
     far.clear();
