@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <vector>
 
 #include "velocity/fmm_impl.hpp"
@@ -47,7 +46,11 @@ struct ReverseSums {
       slot[b] = used++;
       std::fill_n(pool.data() + static_cast<std::size_t>(slot[b]) * 3 * kRevBlock, 3 * kRevBlock, 0.0);
     }
-    return pool.data() + static_cast<std::size_t>(slot[b]) * 3 * kRevBlock;
+    return find(b);
+  }
+  // Block b's rows, or null while untouched.
+  double* find(int b) {
+    return slot[b] < 0 ? nullptr : pool.data() + static_cast<std::size_t>(slot[b]) * 3 * kRevBlock;
   }
 };
 
@@ -90,28 +93,37 @@ struct Worker {
   int nc() const { return im.exp.size(); }
 
   // Sizes Lbuf for the subtree of cut cell t (so pointers into it stay valid) and frees all slots.
-  void begin_cut(int t) {
+  void begin_cut(int t) { size_locals(t, false); }
+  // Sizes Lbuf for the cells below t (with stop_at_cut, down to the cut cells and no further) and
+  // frees all slots.
+  void size_locals(int t, bool stop_at_cut) {
     int cells = 0;
     std::vector<int>& stack = cut_stack;
     stack.assign(1, t);
     while (!stack.empty()) {
-      const Cell& C = tt.cells[stack.back()];
+      const int c0 = stack.back();
+      const Cell& C = tt.cells[c0];
       stack.pop_back();
       ++cells;
+      if (stop_at_cut && cut_index[c0] >= 0) continue;
       for (int c = C.child; c < C.child + C.nchild; ++c) stack.push_back(c);
     }
     const std::size_t need = static_cast<std::size_t>(cells) * 3 * nc();
     if (Lbuf.size() < need) Lbuf.resize(need);
     nslot = 0;
   }
+  // The local of target cell t; fresh tells whether it was just given its slot (contents undefined).
+  double* local_slot(int t, bool& fresh) {
+    fresh = slot[t] < 0;
+    if (fresh) slot[t] = nslot++;
+    return Lbuf.data() + slot[t] * 3 * static_cast<std::size_t>(nc());
+  }
   // The local of target cell t, zeroed on first use.
   double* local(int t) {
-    const std::size_t n3 = 3 * static_cast<std::size_t>(nc());
-    if (slot[t] < 0) {
-      slot[t] = nslot++;
-      std::fill_n(Lbuf.data() + slot[t] * n3, n3, 0.0);
-    }
-    return Lbuf.data() + slot[t] * n3;
+    bool fresh;
+    double* L = local_slot(t, fresh);
+    if (fresh) std::fill_n(L, 3 * static_cast<std::size_t>(nc()), 0.0);
+    return L;
   }
   std::vector<int> cut_stack;
 
@@ -215,9 +227,9 @@ struct Worker {
         im.exp.m2l_batch_f32(M, rs, rx, ry, rz, d2, k, R, order, acc, scratch_f.data(), first);
       }
       // A cell's first local contribution writes its local (no zero fill of 3·size() doubles).
-      const bool fresh = slot[t] < 0;
-      if (fresh) slot[t] = nslot++;
-      im.exp.m2l_reduce_f32(acc, R, Lbuf.data() + slot[t] * 3 * static_cast<std::size_t>(nc()), fresh);
+      bool fresh;
+      double* L = local_slot(t, fresh);
+      im.exp.m2l_reduce_f32(acc, R, L, fresh);
       a = e;
     }
     far.clear();
@@ -238,6 +250,14 @@ struct Worker {
     near.push_back({(static_cast<unsigned long long>(seg ? 1 : 0) << 62) | (t << 31) |
                         static_cast<unsigned long long>(S.begin),
                     S.begin + S.count, mutual});
+  }
+
+  // Appends [b, e) to the ranges, extending the last one when contiguous.
+  static void add_range(std::vector<velocity::SourceRange>& R, int b, int e) {
+    if (!R.empty() && R.back().end == b)
+      R.back().end = e;
+    else
+      R.push_back({b, e});
   }
 
   // Groups the near list by (kind, target cell) with a stable counting sort in order of first
@@ -363,12 +383,8 @@ struct Worker {
     mruns.clear();
     long long one = 0, mut = 0;
     for (std::size_t i = a; i < b; ++i) {
-      auto& R = near[i].mutual ? mruns : runs;
       (near[i].mutual ? mut : one) += near[i].end - near[i].begin();
-      if (!R.empty() && R.back().end == near[i].begin())
-        R.back().end = near[i].end;
-      else
-        R.push_back({near[i].begin(), near[i].end});
+      add_range(near[i].mutual ? mruns : runs, near[i].begin(), near[i].end);
     }
     std::vector<int>& o = *stream;
     o.push_back(t);
@@ -407,12 +423,8 @@ struct Worker {
         a = b;
         continue;
       }
-      for (; b < near.size() && (near[b].key >> 31) == group; ++b) {
-        if (!runs.empty() && runs.back().end == near[b].begin())
-          runs.back().end = near[b].end;
-        else
-          runs.push_back({near[b].begin(), near[b].end});
-      }
+      for (; b < near.size() && (near[b].key >> 31) == group; ++b)
+        add_range(runs, near[b].begin(), near[b].end);
       const Cell& T = tt.cells[near[a].t()];
       const bool seg = near[a].seg() != 0;
       const int nr = static_cast<int>(runs.size());
@@ -503,22 +515,7 @@ struct Worker {
   }
 
   // Top phase of mutual mode: Lbuf for the cells above the cut and the cut cells themselves.
-  void begin_top() {
-    int cells = 0;
-    std::vector<int>& stack = cut_stack;
-    stack.assign(1, 0);
-    while (!stack.empty()) {
-      const Cell& C = tt.cells[stack.back()];
-      const bool is_cut = cut_index[stack.back()] >= 0;
-      stack.pop_back();
-      ++cells;
-      if (!is_cut)
-        for (int c = C.child; c < C.child + C.nchild; ++c) stack.push_back(c);
-    }
-    const std::size_t need = static_cast<std::size_t>(cells) * 3 * nc();
-    if (Lbuf.size() < need) Lbuf.resize(need);
-    nslot = 0;
-  }
+  void begin_top() { size_locals(0, true); }
   // Top phase: L2L from the cells above the cut down to the cut cells (no L2P: no leaf is above it).
   void downward_top(int t) {
     if (cut_index[t] >= 0) return;
@@ -763,8 +760,8 @@ void FastBiotSavart::Impl::evaluate(PointsIn targets, PointsOut velocity, Gradie
       for (int b = 0; b < nblock; ++b) {
         const int i0 = b * kRevBlock, i1 = std::min(m, i0 + kRevBlock);
         for (int c = 0; c < kNearChunks; ++c) {
-          if (rev[c].slot[b] < 0) continue;
-          const double* v = rev[c].pool.data() + static_cast<std::size_t>(rev[c].slot[b]) * 3 * kRevBlock;
+          const double* v = rev[c].find(b);
+          if (!v) continue;
           for (int i = i0; i < i1; ++i)
             for (int d = 0; d < 3; ++d) u[3 * i + d] += v[d * kRevBlock + i - i0];
         }
