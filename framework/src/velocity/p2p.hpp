@@ -81,6 +81,12 @@ inline __m512 rsqrt_cubed(__m512 r2, __m512 zero, __m512 c15, __m512 c25) {
 }
 #endif
 
+/// ρ^{−3} in float for the portable (non-AVX-512) near-field loops; 0 where ρ² = 0 (the self term).
+inline float inv_cubed_f32(float r2) {
+  const float inv = r2 > 0.0f ? 1.0f / std::sqrt(r2) : 0.0f;
+  return inv * inv * inv;
+}
+
 /// u += velocity at (x, y, z) of the particles in ranges[0..nr−1] (one accumulation, one reduction).
 inline void p2p_particles(const ParticleSoA& s, const SourceRange* ranges, int nr, double x,
                           double y, double z, double* u) {
@@ -239,8 +245,7 @@ inline void p2p_particles_f32(const NearBufferF32& b, float X, float Y, float Z,
     for (int j = j0; j < j1; ++j) {
       const float dx = X - b.x[j], dy = Y - b.y[j], dz = Z - b.z[j];
       const float r2 = dx * dx + dy * dy + dz * dz + b.d2[j];
-      const float inv = r2 > 0.0f ? 1.0f / std::sqrt(r2) : 0.0f;
-      const float inv3 = inv * inv * inv;
+      const float inv3 = inv_cubed_f32(r2);
       sx += (b.ay[j] * dz - b.az[j] * dy) * inv3;
       sy += (b.az[j] * dx - b.ax[j] * dz) * inv3;
       sz += (b.ax[j] * dy - b.ay[j] * dx) * inv3;
@@ -366,8 +371,7 @@ inline void p2p_particles_f32_mutual(const NearBufferF32& b, const float* X, con
       for (int j = j0; j < j1; ++j) {
         const float dx = X[i] - b.x[j], dy = Y[i] - b.y[j], dz = Z[i] - b.z[j];
         const float r2 = dx * dx + dy * dy + dz * dz + b.d2[j];
-        const float inv = r2 > 0.0f ? 1.0f / std::sqrt(r2) : 0.0f;
-        const float w = inv * inv * inv;
+        const float w = inv_cubed_f32(r2);
         sx += (b.ay[j] * dz - b.az[j] * dy) * w;
         sy += (b.az[j] * dx - b.ax[j] * dz) * w;
         sz += (b.ax[j] * dy - b.ay[j] * dx) * w;
