@@ -1,7 +1,7 @@
 # The isolated ABC coaxial rotor (isolated_rotor.yaml) with Weissinger-L blades and the Vorticity
 # Transport Model wake (docs/vtm.md): the combination of the reference study (§2.6–2.7). Both rotors'
-# blades shed into one VTM grid, so each rotor feels the other's wake as well as its blades' near
-# lattices. Trim as in the prescribed-wake case: the gain K there (uniform-inflow J⁺, τ ≈ 3 revs)
+# blades shed into one VTM grid of nested levels, so each rotor feels the other's wake as well as
+# its blades' near lattices. Trim as in the prescribed-wake case: the gain K there (uniform-inflow J⁺, τ ≈ 3 revs)
 # and a start near the prescribed-wake trim, so no start-up finite-difference estimate is needed.
 extends: isolated_rotor.yaml
 remove: [blade.stations, wake.coaxial, quick]   # the base's quick sets blade.stations
@@ -14,8 +14,9 @@ blade:
   near_wake_closure: closed
 wake:
   type: vtm
-  cells_per_radius: 10            # h = 0.55 m = 1.5 mean chords
-  max_distance_radii: 3           # at μ = 0.15 the wake leaves this box 3 revolutions after shedding
+  cells_per_radius: 10            # h = 0.55 m = 1.5 mean chords within 1.25R of each hub
+  levels: 3                       # then 2h to 2.5R and 4h beyond (docs/vtm.md, nested levels)
+  max_distance_radii: 12          # the far wake is kept on the coarse level to 12R (11 revs at μ = 0.15)
 vehicle:
   initial_controls_deg: [4.86, -0.14, 0.05, 0.72]
 trim:

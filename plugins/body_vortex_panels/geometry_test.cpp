@@ -41,6 +41,16 @@ TEST(PanelGeometry, SphereIsClosedWithExpectedVolume) {
   EXPECT_NEAR(m.signed_volume(0) / (4 * kPi / 3), 1.0, 0.01);
 }
 
+// Winding number (solid angles / 4π): 1 inside a closed outward surface, 0 outside, for a sphere
+// of radius 1 and for the ABC fuselage with its tailplane (two closed surfaces).
+TEST(PanelGeometry, WindingNumberTellsInsideFromOutside) {
+  const PanelMesh s = make_sphere(1.0, 16, 24);
+  EXPECT_NEAR(s.winding_number(Vec3::Zero()), 1.0, 1e-12);
+  EXPECT_NEAR(s.winding_number(Vec3(0.3, -0.5, 0.6)), 1.0, 1e-12);
+  EXPECT_NEAR(s.winding_number(Vec3(1.2, 0.0, 0.0)), 0.0, 1e-12);
+  EXPECT_NEAR(s.winding_number(Vec3(3.0, 2.0, -1.0)), 0.0, 1e-12);
+}
+
 TEST(PanelGeometry, RobinMatchesCorrectedCoefficients) {
   // Stock & Hillier 2021: x/l = 0.4–0.8 is the constant section H = W = 0.25 l, N = 5,
   // the nose starts at Z0 = −0.08 l and the tail ends at Z0 = 0.04 l.

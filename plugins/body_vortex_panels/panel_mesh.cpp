@@ -1,6 +1,7 @@
 // panel_mesh.cpp — mesh bookkeeping: panel collapse, vertex merging, geometry, sharp edges.
 #include "panel_mesh.hpp"
 
+#include <rotorlab/conventions.hpp>
 #include <rotorlab/error.hpp>
 
 #include <algorithm>
@@ -142,6 +143,24 @@ double PanelMesh::signed_volume(int comp) const {
       vol += vertices[v[0]].dot(vertices[v[k]].cross(vertices[v[k + 1]])) / 6.0;
   }
   return vol;
+}
+
+double PanelMesh::winding_number(const Vec3& x) const {
+  double omega = 0.0;
+  for (int p = 0; p < size(); ++p) {
+    const auto& v = panels[p];
+    const int nv = vertex_count(p);
+    const Vec3 a = vertices[v[0]] - x;
+    const double la = a.norm();
+    for (int k = 1; k + 1 < nv; ++k) {
+      const Vec3 b = vertices[v[k]] - x, c = vertices[v[k + 1]] - x;
+      const double lb = b.norm(), lc = c.norm();
+      const double num = a.dot(b.cross(c));
+      const double den = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+      omega += 2.0 * std::atan2(num, den);
+    }
+  }
+  return omega / (4.0 * kPi);
 }
 
 int PanelMesh::component_count() const {

@@ -57,6 +57,10 @@ struct PanelMesh {
   void flip(int comp = -1);
   /// Signed volume enclosed by component `comp` (> 0 when normals point outwards).
   double signed_volume(int comp) const;
+  /// Generalised winding number of x about the closed components: Σ Ω_p / 4π over the panels' fan
+  /// triangles (solid angle Ω of a triangle, Van Oosterom & Strackee 1983, IEEE Trans. Biomed.
+  /// Eng. 30:125); ≈ 1 inside a closed outward-oriented surface, ≈ 0 outside.
+  double winding_number(const Vec3& x) const;
   int component_count() const;
 };
 

@@ -249,11 +249,30 @@ void PanelSolver::solve(PointsIn onset, double dt) {
     for (const auto& [j, c] : edges_[e].coef) s += c * gamma_(j);
     edge_gamma_(static_cast<Eigen::Index>(e)) = s;
   }
+  const std::lock_guard<std::mutex> lock(fast_mutex_);
+  fast_.reset();
 }
 
 void PanelSolver::add_induced_velocity(PointsIn points, PointsOut out) const {
   const Eigen::Index np = points.cols();
   const int ne = static_cast<int>(edges_.size());
+  if (np >= 256 && static_cast<double>(np) * ne >= kFastWork) {
+    {
+      const std::lock_guard<std::mutex> lock(fast_mutex_);
+      if (!fast_) {
+        BiotSavartSources src;
+        for (int e = 0; e < ne; ++e)
+          if (edge_gamma_(e) != 0.0)
+            src.segments.add(ev_[edges_[e].a], ev_[edges_[e].b], edge_gamma_(e), std::sqrt(edges_[e].delta2));
+        src.segment_model = CoreModel::kScully;
+        FastSummationOptions o;
+        o.tolerance = kFastTolerance;
+        fast_ = std::make_unique<FastBiotSavart>(src, o);
+      }
+    }
+    fast_->evaluate(points, out);
+    return;
+  }
 #pragma omp parallel for schedule(static)
   for (Eigen::Index p = 0; p < np; ++p) {
     const Vec3 x = points.col(p);

@@ -50,6 +50,11 @@
 
 #include <Eigen/LU>
 
+#include <rotorlab/fast_summation.hpp>
+
+#include <memory>
+#include <mutex>
+
 namespace rotorlab::panels {
 
 enum class WakeMode { Steady, Shed };
@@ -119,6 +124,14 @@ class PanelSolver {
   std::vector<Vec3> ev_;                          ///< vertex positions (edges + wake tips)
   std::vector<Edge> edges_;
   Eigen::VectorXd edge_gamma_;
+  // Many-point evaluations (a VTM grid: 1e5 cells × 1e4 edges) use the kernel's fast summation
+  // over the edges (Scully core δ, the same kernel as segment_velocity; relative L2 tolerance
+  // kFastTolerance, exact segments in its near field), built from the current edge strengths
+  // when first needed after a solve.
+  static constexpr double kFastWork = 2e6;
+  static constexpr double kFastTolerance = 1e-5;
+  mutable std::unique_ptr<FastBiotSavart> fast_;
+  mutable std::mutex fast_mutex_;
   Eigen::VectorXd gamma_, gamma_prev_, dp_, dphi_dt_;
   Points u_;
   bool have_prev_ = false;

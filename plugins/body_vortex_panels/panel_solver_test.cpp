@@ -120,3 +120,28 @@ TEST(VortexPanels, AcceleratingStreamGivesAddedMassForce) {
 
 }  // namespace
 }  // namespace rotorlab::panels
+
+namespace rotorlab::panels {
+// The induced velocity at many points (a VTM grid) comes from the kernel's fast summation over the
+// panel edges; it equals the direct edge sum (small batches) within the fast method's relative L2
+// tolerance kFastTolerance = 1e-5. A spheroid at incidence (so that every edge carries strength),
+// 4096 points around and near it.
+TEST(VortexPanels, FastEdgeSumMatchesTheDirectSum) {
+  const Vec3 v(1, 0, 0.2);
+  PanelSolver s(make_spheroid(2.0, 0.5, 32, 32), options(v));
+  s.solve(uniform(s, v), 0.0);
+  Points x(3, 4096);
+  unsigned state = 12345;
+  const auto rnd = [&]() { state = state * 1664525u + 1013904223u; return (state >> 8) / 16777216.0 * 2.0 - 1.0; };
+  for (Eigen::Index i = 0; i < x.cols(); ++i) x.col(i) = Vec3(3.0 * rnd(), 1.2 * rnd(), 1.2 * rnd());
+  Points fast = Points::Zero(3, x.cols()), direct = Points::Zero(3, x.cols());
+  ASSERT_GE(static_cast<double>(x.cols()) * 32 * 32 * 2, 2e6);
+  s.add_induced_velocity(x, fast);
+  for (Eigen::Index i = 0; i < x.cols(); i += 128)
+    s.add_induced_velocity(x.middleCols(i, 128), direct.middleCols(i, 128));
+  const double err = (fast - direct).norm() / direct.norm();
+  std::printf("fast edge sum: relative L2 error %.2e\n", err);
+  EXPECT_LT(err, 1e-5);
+  EXPECT_GT(direct.norm(), 1e-3 * std::sqrt(static_cast<double>(x.cols())));
+}
+}  // namespace rotorlab::panels

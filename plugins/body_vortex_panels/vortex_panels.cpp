@@ -167,6 +167,11 @@ void VortexPanels::initialize(const BodySetup& setup, const FlightCondition& fli
       flight.freestream.norm() > 0 ? Vec3(flight.freestream.normalized()) : Vec3::UnitX();
   const auto t0 = std::chrono::steady_clock::now();
   solver_ = std::make_unique<PanelSolver>(mesh_, options_);
+  box_lo_ = box_hi_ = mesh_.vertices.front();
+  for (const Vec3& v : mesh_.vertices) {
+    box_lo_ = box_lo_.cwiseMin(v);
+    box_hi_ = box_hi_.cwiseMax(v);
+  }
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ostringstream msg;
   msg << name_ << ": " << solver_->size() << " vortex-ring panels, "
@@ -325,6 +330,14 @@ void VortexPanels::write_output(const std::string& dir) const {
                   f << key << ',' << x_over_l(centreline_ids_[k]) << ','
                     << h->cpm(static_cast<Eigen::Index>(k)) << '\n';
             });
+}
+
+void VortexPanels::mark_interior(PointsIn points, std::vector<char>& inside) const {
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Vec3 x = points.col(i);
+    if ((x.array() < box_lo_.array()).any() || (x.array() > box_hi_.array()).any()) continue;
+    if (mesh_.winding_number(x) > 0.5) inside[static_cast<std::size_t>(i)] = 1;
+  }
 }
 
 }  // namespace rotorlab

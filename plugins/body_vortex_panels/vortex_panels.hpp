@@ -44,6 +44,8 @@ class VortexPanels final : public Body {
   Loads loads() const override;
   void write_output(const std::string& dir) const override;
   void add_induced_velocity(PointsIn points, PointsOut out) const override;
+  /// Inside: winding number of the panel surfaces > ½ (points outside their bounding box skipped).
+  void mark_interior(PointsIn points, std::vector<char>& inside) const override;
 
   const panels::PanelSolver& solver() const { return *solver_; }
   /// Top-centreline panels of the first surface, sorted by x.
@@ -67,6 +69,7 @@ class VortexPanels final : public Body {
   double average_start_ = 0.0;
   double last_dt_ = 0.0;
   double body_length_ = 1.0, body_x0_ = 0.0;  ///< x-extent of the first surface [m]
+  Vec3 box_lo_ = Vec3::Zero(), box_hi_ = Vec3::Zero();  ///< bounding box of all panels [m]
   Eigen::VectorXd sum_, sum2_;
   long samples_ = 0;
   /// C'_p at the centreline stations for one averaged step.

@@ -19,6 +19,12 @@ int Grid::ensure(int x, int y, int z) {
   b.b[1] = y;
   b.b[2] = z;
   std::fill(std::begin(b.nb), std::end(b.nb), -1);
+  if (classify_) {
+    for (int c = 0; c < kB3; ++c) {
+      b.own[c] = classify_(centre(b, c));
+      if (b.own[c] != 0) b.all_owned = false;
+    }
+  }
   blocks_.push_back(b);
   const int id = static_cast<int>(blocks_.size()) - 1;
   index_[key(x, y, z)] = id;
@@ -32,6 +38,12 @@ void Grid::cell_of(const Vec3& p, long I[3]) const {
 Vec3 Grid::centre(const Block& k, int c) const {
   const int i = c % kB, j = (c / kB) % kB, l = c / (kB * kB);
   return origin_ + h_ * Vec3(kB * k.b[0] + i + 0.5, kB * k.b[1] + j + 0.5, kB * k.b[2] + l + 0.5);
+}
+
+Vec3 Grid::centre_containing(const Vec3& p) const {
+  long I[3];
+  cell_of(p, I);
+  return origin_ + h_ * Vec3(I[0] + 0.5, I[1] + 0.5, I[2] + 0.5);
 }
 
 void Grid::add(const Vec3& p, const Vec3& dw) {
@@ -114,8 +126,9 @@ void Grid::link() {
           b.nb[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 1)] = find(b.b[0] + dx, b.b[1] + dy, b.b[2] + dz);
 }
 
-Vec3 Grid::adapt(double eps_on, double eps_off, const Vec3& c, double max_distance) {
-  const double g = update_max();
+Vec3 Grid::adapt(double eps_on, double eps_off, const Vec3& c, double max_distance, double gmax) {
+  const double own_max = update_max();
+  const double g = gmax < 0.0 ? own_max : gmax;
   Vec3 deleted = Vec3::Zero();
   if (g == 0.0) return deleted;
   // Activation: neighbours of vortical blocks (new blocks are appended; iterate the old ones only).

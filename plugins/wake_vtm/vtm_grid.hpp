@@ -23,11 +23,18 @@
 // deleted after 4 consecutive adaptations below eps_off · max|ω|_global with no neighbour above
 // eps_on, or when its centre is farther than max_distance from the centre point. Deleted Σ ω h³ is
 // accumulated for the diagnostics.
+// Nested levels (vtm_wake.hpp): a grid may be one level of several; its classifier then tells, for
+// each cell centre, whether the cell is owned by this level (0), covered by finer cells (kRefined)
+// or inside a coarser level's cell (k > 0: owned by the level k above). The class is computed once
+// per cell when its block is created (the level layout is fixed in the vehicle frame); vorticity in
+// cells this level does not own is moved to the owner by the wake after every transport step, and
+// vorticity in a cell whose centre is inside a body (kInterior) is removed.
 #pragma once
 #include <rotorlab/types.hpp>
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -45,16 +52,27 @@ struct Block {
   int nb[27];                                ///< neighbour block indices (−1: none), (dx+1)+3(dy+1)+9(dz+1)
   int quiet = 0;
   double wmax = 0.0;
+  std::array<std::int8_t, kB3> own{};        ///< cell class: 0 owned, kRefined, k > 0 coarser level
+  bool all_owned = true;                     ///< every cell has class 0
   /// true if cell c carries vorticity (exactly nonzero).
   bool vortical(int c) const { return w[0][c] != 0.0 || w[1][c] != 0.0 || w[2][c] != 0.0; }
 };
 
 enum class Deposition { Cell, AreaWeighted };
 
+/// Cell class of a cell covered by finer levels' cells (see the header comment).
+constexpr std::int8_t kRefined = -1;
+/// Cell class of a cell whose centre is inside a body: its vorticity is removed.
+constexpr std::int8_t kInterior = -2;
+/// Class of the cell centred at a point: 0 owned, kRefined, or k > 0 (owned k levels above).
+using Classifier = std::function<std::int8_t(const Vec3& centre)>;
+
 class Grid {
  public:
   Grid(double h, const Vec3& origin) : h_(h), origin_(origin) {}
   void set_deposition(Deposition d) { deposition_ = d; }
+  /// Sets the cell classifier (none: every cell owned); applies to blocks created afterwards.
+  void set_classifier(Classifier c) { classify_ = std::move(c); }
   double h() const { return h_; }
   std::size_t blocks() const { return blocks_.size(); }
   std::size_t cells() const { return blocks_.size() * kB3; }
@@ -68,12 +86,15 @@ class Grid {
   void add(const Vec3& p, const Vec3& dw);
   /// Centre of cell c of block k.
   Vec3 centre(const Block& k, int c) const;
+  /// Centre of the cell that contains p.
+  Vec3 centre_containing(const Vec3& p) const;
   /// Σ ω h³ over all cells [m³/s].
   Vec3 total() const;
   /// Largest |ω| of any cell (updates each block's wmax).
   double update_max();
-  /// Adaptation (see the header comment); returns the Σ ω h³ deleted.
-  Vec3 adapt(double eps_on, double eps_off, const Vec3& centre, double max_distance);
+  /// Adaptation (see the header comment) against the largest |ω| gmax (< 0: this grid's own, from
+  /// update_max()); returns the Σ ω h³ deleted.
+  Vec3 adapt(double eps_on, double eps_off, const Vec3& centre, double max_distance, double gmax = -1.0);
   /// Rebuilds the neighbour tables (after blocks were added or removed).
   void link();
   /// One sweep along axis d with time step dt, velocities from Block::u. Returns max |c|.
@@ -97,6 +118,7 @@ class Grid {
 
   double h_;
   Deposition deposition_ = Deposition::Cell;
+  Classifier classify_;
   Vec3 origin_;
   std::vector<Block> blocks_;
   std::unordered_map<std::uint64_t, int> index_;

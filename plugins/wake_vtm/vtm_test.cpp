@@ -252,3 +252,117 @@ TEST(VtmWake, GaussianRingMovesAtSaffmansSpeed) {
   RecordProperty("ring_speed_theory", std::to_string(U));
   EXPECT_NEAR(speed / U, 1.0, 0.05) << "U = " << speed << " vs Saffman " << U;
 }
+
+namespace {
+// A scene with one rotor of radius `radius` at `hub`: with nested levels its finest region is the
+// ball of radius level_radius · radius about the hub.
+Scene one_rotor_scene(RotorSetup& su, const Vec3& hub, double radius) {
+  su.name = "rotor";
+  su.hub = hub;
+  su.radius = radius;
+  Scene scene;
+  scene.basis.radius = radius;
+  scene.rotors.resize(1);
+  scene.rotors[0].setup = &su;
+  return scene;
+}
+double abs_sum(const VorticityTransportWake& w) {
+  double mag = 0;
+  for (int l = 0; l < w.levels(); ++l) {
+    const double h = w.grid(l).h();
+    for (const auto& b : w.grid(l).block_list())
+      for (int c = 0; c < vtm::kB3; ++c)
+        mag += (std::abs(b.w[0][c]) + std::abs(b.w[1][c]) + std::abs(b.w[2][c])) * h * h * h;
+  }
+  return mag;
+}
+// Vorticity left in cells their level does not own (after a transfer: none).
+double unowned(const VorticityTransportWake& w) {
+  double m = 0;
+  for (int l = 0; l < w.levels(); ++l)
+    for (const auto& b : w.grid(l).block_list())
+      for (int c = 0; c < vtm::kB3; ++c)
+        if (b.own[c] != 0) m += std::abs(b.w[0][c]) + std::abs(b.w[1][c]) + std::abs(b.w[2][c]);
+  return m;
+}
+}  // namespace
+
+// Nested levels (Brown & Line 2005): the levels tile space as one octree (each point owned by one
+// level, cell sizes doubling with distance), and moving vorticity between levels keeps Σ ω h³
+// exact (restriction sums 8 cells into one, prolongation splits one into 8). Segments released
+// across two interfaces and 6 transport steps in a crossflow through them: Σ ω h³ over all levels
+// within 1e-12 of Σ|ω|h³ per step, and no vorticity left in a cell its level does not own.
+TEST(VtmLevels, TransferAndTransportConserveTotalVorticityAcrossLevels) {
+  test_support::NullServices ns;
+  VorticityTransportWake w(params({{"cell_size", 0.05}, {"levels", 3L}, {"level_radius", 1.0},
+                                   {"deletion", 0.0}, {"activation", 0.0}, {"max_distance_radii", 100.0}}), ns);
+  RotorSetup su;
+  w.initialize(one_rotor_scene(su, Vec3::Zero(), 0.3));
+  ASSERT_EQ(w.levels(), 3);
+  EXPECT_DOUBLE_EQ(w.grid(2).h(), 0.2);
+  // Ownership: inside 0.3 of the hub level 0, to 0.6 level 1, beyond level 2.
+  EXPECT_EQ(w.owner(Vec3(0.1, 0.0, 0.0)), 0);
+  EXPECT_EQ(w.owner(Vec3(0.0, 0.45, 0.0)), 1);
+  EXPECT_EQ(w.owner(Vec3(0.0, 0.0, -1.5)), 2);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  VortexElements rel;
+  for (int i = 0; i < 60; ++i) {
+    const Vec3 a(U(rng), U(rng), U(rng)), b = a + 0.4 * Vec3(U(rng), U(rng), U(rng));
+    rel.add(a, b, U(rng));
+  }
+  Vec3 expected = Vec3::Zero();
+  for (std::size_t i = 0; i < rel.size(); ++i) {
+    const Eigen::Index j = static_cast<Eigen::Index>(i);
+    expected += rel.gamma(j) * (rel.end.col(j) - rel.start.col(j));
+  }
+  Scene scene;
+  scene.external_velocity = [](PointsIn, PointsOut out) { out.colwise() += Vec3(2.0, -1.0, 1.5); };
+  w.advance(Step{0, 0.0, 0.0}, scene, rel);  // deposit (and a step of zero length)
+  const double mag0 = abs_sum(w);
+  EXPECT_LT((w.total() - expected).norm(), 1e-12 * mag0) << (w.total() - expected).transpose();
+  EXPECT_EQ(unowned(w), 0.0);
+  for (int l = 0; l < 3; ++l) EXPECT_GT(w.grid(l).total().norm(), 0.0) << "level " << l;
+  for (int n = 0; n < 6; ++n) {
+    w.transport(0.02, scene.external_velocity);
+    EXPECT_LT((w.total() - expected).norm(), (n + 1) * 1e-12 * mag0) << "step " << n;
+    EXPECT_EQ(unowned(w), 0.0);
+  }
+  EXPECT_EQ(w.deleted().norm(), 0.0);
+  std::printf("levels: %.2e relative change of the total over 6 steps; subcycles %d\n",
+              (w.total() - expected).norm() / mag0, w.last_subcycles());
+}
+
+// No vorticity in a body: a straight vortex carried by a crossflow through a sphere of radius 0.3
+// (the scene's interior test) leaves no vortical cell whose centre is inside it, and what the
+// transport carried in is removed and counted: Σ ω h³ in the cells + the removed part = the
+// initial total to 1e-12.
+TEST(VtmWake, NoVorticityInsideABody) {
+  test_support::NullServices ns;
+  VorticityTransportWake w(params({{"cell_size", 0.05}, {"deletion", 0.0}, {"activation", 0.0},
+                                   {"max_distance_radii", 100.0}}), ns);
+  const double rb = 0.3;
+  Scene scene;
+  scene.basis.radius = 1.0;
+  scene.bodies.resize(1);
+  scene.body_interior = [rb](PointsIn p, std::vector<char>& in) {
+    for (Eigen::Index i = 0; i < p.cols(); ++i)
+      if (p.col(i).norm() < rb) in[static_cast<std::size_t>(i)] = 1;
+  };
+  w.initialize(scene);
+  // A vortex along y at x = −0.5, carried in +x through the sphere.
+  VortexElements rel;
+  rel.add(Vec3(-0.5, -0.6, 0.02), Vec3(-0.5, 0.6, 0.02), 1.0);
+  w.advance(Step{0, 0.0, 0.0}, scene, rel);
+  const Vec3 t0 = w.total();
+  const ExternalVelocity uinf = [](PointsIn, PointsOut out) { out.colwise() += Vec3(1.0, 0.0, 0.0); };
+  for (int n = 0; n < 16; ++n) w.transport(0.04, uinf);
+  int inside = 0;
+  for (const auto& b : w.grid().block_list())
+    for (int c = 0; c < vtm::kB3; ++c)
+      if (b.vortical(c) && w.grid().centre(b, c).norm() < rb) ++inside;
+  EXPECT_EQ(inside, 0);
+  EXPECT_GT(w.clipped_magnitude(), 0.05);  // the vortex line crossed the sphere
+  EXPECT_LT((w.total() + w.clipped() - t0).norm(), 1e-12 * t0.norm());
+  std::printf("body interior: %.3e of |Gamma l| = %.3e removed\n", w.clipped_magnitude(), t0.norm());
+}

@@ -32,6 +32,12 @@ ParamSchema VorticityTransportWake::schema() {
       .range(0.0, 1.0);
   s.optional<double>("deletion", 1e-6, "Blocks below this fraction of max|omega| (4 adaptations, no "
                      "active neighbour) are deleted", "-").range(0.0, 1.0);
+  s.optional<int>("levels", 1, "Number of nested grid levels; the cell size doubles from one to the "
+                  "next with distance from the rotors (1: one level at cell_size)").range(1, 10);
+  s.optional<double>("level_radius", 1.25, "Radius of each rotor's finest region in its own radii; "
+                     "each coarser level doubles it", "-").range(0.5, 100.0);
+  s.optional<double>("cells_per_rotor_radius", 0.0, "Every rotor gets a finest level with at least this "
+                     "many cells per its own radius (0: all at the reference cell size)", "-").range(0.0, 512.0);
   s.optional<double>("max_distance_radii", 8.0, "Vorticity farther than this many radii from the "
                      "reference point is deleted (one grid level)", "-").range(0.5, 1000.0);
   s.optional<int>("max_cells", 4000000, "Stop with an error if the grid grows beyond this").min(512);
@@ -43,7 +49,8 @@ ParamSchema VorticityTransportWake::schema() {
 }
 
 VorticityTransportWake::VorticityTransportWake(const Params& p, const Services& s)
-    : services_(&s),
+    : params_(p),
+      services_(&s),
       h_(p.get<double>("cell_size")),
       cells_per_radius_(p.get<double>("cells_per_radius")),
       core_factor_(p.get<double>("core_factor")),
@@ -53,112 +60,257 @@ VorticityTransportWake::VorticityTransportWake(const Params& p, const Services& 
       max_distance_r_(p.get<double>("max_distance_radii")),
       tolerance_(p.get<double>("fast_tolerance")),
       max_cells_(p.get<int>("max_cells")),
+      nlevels_(p.get<int>("levels")),
+      level_radius_(p.get<double>("level_radius")),
+      cells_per_rotor_radius_(p.get<double>("cells_per_rotor_radius")),
       limiter_(vtm::limiter_from(p.get<std::string>("limiter"))),
       deposition_(p.get<std::string>("deposition") == "cell" ? vtm::Deposition::Cell
                                                             : vtm::Deposition::AreaWeighted) {
   if (eps_off_ > eps_on_) p.fail("deletion", "must not exceed activation (" + std::to_string(eps_on_) + ")");
 }
 
-double VorticityTransportWake::core() const { return core_factor_ * grid_->h(); }
+double VorticityTransportWake::core() const { return core_factor_ * levels_.front().grid->h(); }
 
 void VorticityTransportWake::initialize(const Scene& scene) {
-  double R = scene.basis.radius;
-  if (h_ <= 0.0) h_ = R / cells_per_radius_;
+  const double R = scene.basis.radius;
+  double h_ref = h_ > 0.0 ? h_ : R / cells_per_radius_;
   centre_ = scene.reference_point;
   max_distance_ = max_distance_r_ * R;
-  // Cell faces through the reference point, so that a symmetric configuration stays symmetric.
-  grid_ = std::make_unique<vtm::Grid>(h_, centre_);
-  grid_->set_deposition(deposition_);
+  // Each rotor's cell size: the reference one, or R_c / cells_per_rotor_radius where that is finer;
+  // the finest level is the finest of them, and rotor c sits k_c levels above it.
+  std::vector<int> finer(scene.rotors.size(), 0);
+  int kmax = 0;
+  for (std::size_t i = 0; i < scene.rotors.size(); ++i) {
+    const RotorSetup* su = scene.rotors[i].setup;
+    if (!su || cells_per_rotor_radius_ <= 0.0) continue;
+    const double want = su->radius / cells_per_rotor_radius_;
+    if (want < h_ref) finer[i] = static_cast<int>(std::ceil(std::log2(h_ref / want) - 1e-12));
+    kmax = std::max(kmax, finer[i]);
+  }
+  if (kmax >= nlevels_) {
+    std::ostringstream os;
+    os << "vtm: cells_per_rotor_radius = " << cells_per_rotor_radius_ << " needs " << kmax + 1
+       << " nested levels below the reference cell size " << h_ref << " m; set levels >= " << kmax + 1;
+    params_.fail("levels", os.str());
+  }
+  const double h0 = h_ref / std::ldexp(1.0, kmax);
+  regions_.clear();
+  if (nlevels_ > 1)
+    for (std::size_t i = 0; i < scene.rotors.size(); ++i)
+      if (const RotorSetup* su = scene.rotors[i].setup)
+        regions_.push_back({su->hub, level_radius_ * su->radius, kmax - finer[i]});
+  interior_ = scene.bodies.empty() ? InteriorTest() : scene.body_interior;
+  classified_ = nlevels_ > 1 || static_cast<bool>(interior_);
+  levels_.clear();
+  // Cell faces through the reference point, so that a symmetric configuration stays symmetric;
+  // every level shares that origin, so its faces are also faces of each finer level.
+  for (int l = 0; l < nlevels_; ++l) {
+    Level lv;
+    lv.grid = std::make_unique<vtm::Grid>(std::ldexp(h0, l), centre_);
+    lv.grid->set_deposition(deposition_);
+    if (classified_) lv.grid->set_classifier([this, l](const Vec3& x) { return classify(l, x); });
+    levels_.push_back(std::move(lv));
+  }
   invalidate();
 }
 
-void VorticityTransportWake::velocity_at_cells(const ExternalVelocity& external, bool new_step) {
-  auto& blocks = grid_->block_list();
-  const std::size_t nb = blocks.size();
-  // Cells whose velocity can matter: a WAF face flux involves 4 cells along the sweep and the cell
-  // update 5, so u is needed only within 3 cells of vorticity. Blocks with vorticity need all their
-  // cells; an empty block needs the 3-cell slabs (edges, corners) next to neighbours with vorticity.
-  // Elsewhere u is set to 0, which changes nothing: every flux there is u · 0.
-  std::vector<char> has(nb, 0);
-  for (std::size_t b = 0; b < nb; ++b)
-    for (int c = 0; c < vtm::kB3 && !has[b]; ++c)
-      has[b] = blocks[b].vortical(c);
-  std::vector<char> need(nb * vtm::kB3, 0);
-  for (std::size_t b = 0; b < nb; ++b) {
-    char* nd = need.data() + b * vtm::kB3;
-    if (has[b]) {
-      std::fill(nd, nd + vtm::kB3, 1);
-      continue;
-    }
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (!dx && !dy && !dz) continue;
-          const int nbr = blocks[b].nb[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 1)];
-          if (nbr < 0 || !has[static_cast<std::size_t>(nbr)]) continue;
-          const auto in = [](int d, int i) { return d == 0 || (d < 0 ? i < 3 : i >= vtm::kB - 3); };
-          for (int c = 0; c < vtm::kB3; ++c)
-            if (in(dx, c % vtm::kB) && in(dy, (c / vtm::kB) % vtm::kB) && in(dz, c / (vtm::kB * vtm::kB))) nd[c] = 1;
-        }
+int VorticityTransportWake::desired_level(const Vec3& y) const {
+  int d = nlevels_ - 1;
+  for (const Region& r : regions_) {
+    const double dist = (y - r.centre).norm();
+    const int k = dist <= r.radius ? 0 : static_cast<int>(std::ceil(std::log2(dist / r.radius)));
+    d = std::min(d, r.level + k);
   }
-  // The external part (blades, bodies, freestream) is evaluated once per wake step, at the blades'
-  // position of the step's end, and kept for the sub-cycles (the blades do not move between
-  // sub-cycles in the kernel's data flow); cells that become needed later get it then.
-  std::unordered_map<std::uint64_t, int> old;
-  if (!new_step)
-    for (std::size_t b = 0; b < ext_keys_.size(); ++b) old[ext_keys_[b]] = static_cast<int>(b);
-  std::vector<std::uint64_t> keys(nb);
-  Points ext_new = Points::Zero(3, static_cast<Eigen::Index>(nb * vtm::kB3));
-  std::vector<char> valid(nb * vtm::kB3, 0);
-  std::vector<Eigen::Index> todo, targets;
-  for (std::size_t b = 0; b < nb; ++b) {
-    keys[b] = vtm::Grid::key(blocks[b]);
-    const auto it = old.find(keys[b]);
-    for (int c = 0; c < vtm::kB3; ++c) {
-      const std::size_t k = b * vtm::kB3 + c;
-      if (it != old.end()) {
-        const std::size_t ko = static_cast<std::size_t>(it->second) * vtm::kB3 + c;
-        if (ext_valid_[ko]) {
-          ext_new.col(static_cast<Eigen::Index>(k)) = ext_.col(static_cast<Eigen::Index>(ko));
-          valid[k] = 1;
+  return d;
+}
+
+std::int8_t VorticityTransportWake::classify(int level, const Vec3& x) const {
+  // Descend the octree of levels from the top: a level-L cell is refined where the level wanted at
+  // its centre is finer than L.
+  for (int L = nlevels_ - 1;; --L) {
+    const Vec3 y = levels_[static_cast<std::size_t>(L)].grid->centre_containing(x);
+    const bool refined = L > 0 && desired_level(y) < L;
+    if (L == level) {
+      if (refined) return vtm::kRefined;
+      if (interior_) {
+        std::vector<char> in(1, 0);
+        interior_(x, in);
+        if (in[0]) return vtm::kInterior;
+      }
+      return 0;
+    }
+    if (!refined) return static_cast<std::int8_t>(L - level);
+  }
+}
+
+int VorticityTransportWake::owner(const Vec3& x) const {
+  for (int L = nlevels_ - 1; L > 0; --L)
+    if (desired_level(levels_[static_cast<std::size_t>(L)].grid->centre_containing(x)) >= L) return L;
+  return 0;
+}
+
+Vec3 VorticityTransportWake::total() const {
+  Vec3 t = Vec3::Zero();
+  for (const Level& lv : levels_) t += lv.grid->total();
+  return t;
+}
+
+void VorticityTransportWake::prolong(int level, const Vec3& parent, const Vec3& strength) {
+  // The 8 level-`level` cells of a refined level-(level+1) cell get an equal share of its Σ ω h³;
+  // a share whose cell is itself refined goes one level down.
+  vtm::Grid& g = *levels_[static_cast<std::size_t>(level)].grid;
+  const double q = 0.5 * g.h(), inv_vol = 1.0 / (g.h() * g.h() * g.h());
+  const Vec3 share = strength / 8.0;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 x = parent + q * Vec3((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1);
+    if (level > 0 && classify(level, x) == vtm::kRefined) prolong(level - 1, x, share);
+    else g.add(x, share * inv_vol);
+  }
+}
+
+void VorticityTransportWake::transfer() {
+  if (!classified_) return;
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    vtm::Grid& g = *levels_[l].grid;
+    const double vol = g.h() * g.h() * g.h();
+    for (auto& b : g.block_list()) {
+      if (b.all_owned) continue;
+      for (int c = 0; c < vtm::kB3; ++c) {
+        const std::int8_t code = b.own[c];
+        if (code == 0 || !b.vortical(c)) continue;
+        const Vec3 x = g.centre(b, c);
+        const Vec3 strength = vol * Vec3(b.w[0][c], b.w[1][c], b.w[2][c]);
+        for (int d = 0; d < 3; ++d) b.w[d][c] = 0.0;
+        if (code == vtm::kInterior) {  // inside a body: removed
+          clipped_ += strength;
+          clipped_abs_ += strength.norm();
+        } else if (code > 0) {  // restriction: into the coarser cell that contains this one
+          vtm::Grid& m = *levels_[l + static_cast<std::size_t>(code)].grid;
+          m.add(x, strength / (m.h() * m.h() * m.h()));
+        } else {
+          prolong(static_cast<int>(l) - 1, x, strength);
         }
       }
-      if (!need[k]) continue;
-      targets.push_back(static_cast<Eigen::Index>(k));
-      if (!valid[k]) todo.push_back(static_cast<Eigen::Index>(k));
     }
   }
-  const auto centre_of = [&](Eigen::Index k) {
-    return grid_->centre(blocks[static_cast<std::size_t>(k) / vtm::kB3], static_cast<int>(k % vtm::kB3));
-  };
-  if (!todo.empty()) {
-    Points xm(3, static_cast<Eigen::Index>(todo.size()));
-    for (std::size_t q = 0; q < todo.size(); ++q) xm.col(static_cast<Eigen::Index>(q)) = centre_of(todo[q]);
-    Points um = Points::Zero(3, xm.cols());
-    if (external) external(xm, um);
-    for (std::size_t q = 0; q < todo.size(); ++q) {
-      ext_new.col(todo[q]) = um.col(static_cast<Eigen::Index>(q));
-      valid[static_cast<std::size_t>(todo[q])] = 1;
+  invalidate();
+}
+
+Vec3 VorticityTransportWake::adapt_all() {
+  double g = 0.0;
+  for (Level& lv : levels_) g = std::max(g, lv.grid->update_max());
+  Vec3 del = Vec3::Zero();
+  for (Level& lv : levels_) del += lv.grid->adapt(eps_on_, eps_off_, centre_, max_distance_, g);
+  invalidate();
+  return del;
+}
+
+void VorticityTransportWake::velocity_at_cells(const ExternalVelocity& external, bool new_step,
+                                               const std::vector<char>& stepping) {
+  // Targets of all stepping levels in one list, so that the cells' own velocity is one evaluation.
+  Points x(3, 0), u(3, 0);
+  std::vector<std::size_t> offset(levels_.size() + 1, 0);
+  std::vector<std::vector<Eigen::Index>> level_targets(levels_.size());
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    offset[l + 1] = offset[l];
+    if (!stepping[l]) continue;
+    Level& lv = levels_[l];
+    auto& blocks = lv.grid->block_list();
+    const std::size_t nb = blocks.size();
+    // Cells whose velocity can matter: a WAF face flux involves 4 cells along the sweep and the cell
+    // update 5, so u is needed only within 3 cells of vorticity. Blocks with vorticity need all their
+    // cells; an empty block needs the 3-cell slabs (edges, corners) next to neighbours with vorticity.
+    // Elsewhere u is set to 0, which changes nothing: every flux there is u · 0.
+    std::vector<char> has(nb, 0);
+    for (std::size_t b = 0; b < nb; ++b)
+      for (int c = 0; c < vtm::kB3 && !has[b]; ++c)
+        has[b] = blocks[b].vortical(c);
+    std::vector<char> need(nb * vtm::kB3, 0);
+    for (std::size_t b = 0; b < nb; ++b) {
+      char* nd = need.data() + b * vtm::kB3;
+      if (has[b]) {
+        std::fill(nd, nd + vtm::kB3, 1);
+        continue;
+      }
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (!dx && !dy && !dz) continue;
+            const int nbr = blocks[b].nb[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 1)];
+            if (nbr < 0 || !has[static_cast<std::size_t>(nbr)]) continue;
+            const auto in = [](int d, int i) { return d == 0 || (d < 0 ? i < 3 : i >= vtm::kB - 3); };
+            for (int c = 0; c < vtm::kB3; ++c)
+              if (in(dx, c % vtm::kB) && in(dy, (c / vtm::kB) % vtm::kB) && in(dz, c / (vtm::kB * vtm::kB))) nd[c] = 1;
+          }
     }
+    // The external part (blades, bodies, freestream) is evaluated once per wake step, at the blades'
+    // position of the step's end, and kept for the sub-cycles (the blades do not move between
+    // sub-cycles in the kernel's data flow); cells that become needed later get it then.
+    std::unordered_map<std::uint64_t, int> old;
+    if (!new_step)
+      for (std::size_t b = 0; b < lv.ext_keys.size(); ++b) old[lv.ext_keys[b]] = static_cast<int>(b);
+    std::vector<std::uint64_t> keys(nb);
+    Points ext_new = Points::Zero(3, static_cast<Eigen::Index>(nb * vtm::kB3));
+    std::vector<char> valid(nb * vtm::kB3, 0);
+    std::vector<Eigen::Index> todo, &targets = level_targets[l];
+    for (std::size_t b = 0; b < nb; ++b) {
+      keys[b] = vtm::Grid::key(blocks[b]);
+      const auto it = old.find(keys[b]);
+      for (int c = 0; c < vtm::kB3; ++c) {
+        const std::size_t k = b * vtm::kB3 + c;
+        if (it != old.end()) {
+          const std::size_t ko = static_cast<std::size_t>(it->second) * vtm::kB3 + c;
+          if (lv.ext_valid[ko]) {
+            ext_new.col(static_cast<Eigen::Index>(k)) = lv.ext.col(static_cast<Eigen::Index>(ko));
+            valid[k] = 1;
+          }
+        }
+        if (!need[k]) continue;
+        targets.push_back(static_cast<Eigen::Index>(k));
+        if (!valid[k]) todo.push_back(static_cast<Eigen::Index>(k));
+      }
+    }
+    if (!todo.empty()) {
+      Points xm(3, static_cast<Eigen::Index>(todo.size()));
+      for (std::size_t q = 0; q < todo.size(); ++q)
+        xm.col(static_cast<Eigen::Index>(q)) = lv.grid->centre(blocks[static_cast<std::size_t>(todo[q]) / vtm::kB3],
+                                                                static_cast<int>(todo[q] % vtm::kB3));
+      Points um = Points::Zero(3, xm.cols());
+      if (external) external(xm, um);
+      for (std::size_t q = 0; q < todo.size(); ++q) {
+        ext_new.col(todo[q]) = um.col(static_cast<Eigen::Index>(q));
+        valid[static_cast<std::size_t>(todo[q])] = 1;
+      }
+    }
+    lv.ext.swap(ext_new);
+    lv.ext_keys.swap(keys);
+    lv.ext_valid.swap(valid);
+    offset[l + 1] = offset[l] + targets.size();
   }
-  ext_.swap(ext_new);
-  ext_keys_.swap(keys);
-  ext_valid_.swap(valid);
-  // Own induced velocity at the needed cells.
-  Points x(3, static_cast<Eigen::Index>(targets.size()));
-  Points u(3, x.cols());
-  for (std::size_t q = 0; q < targets.size(); ++q) {
-    x.col(static_cast<Eigen::Index>(q)) = centre_of(targets[q]);
-    u.col(static_cast<Eigen::Index>(q)) = ext_.col(targets[q]);
+  // Own induced velocity at the needed cells of every stepping level.
+  x.resize(3, static_cast<Eigen::Index>(offset.back()));
+  u.resize(3, x.cols());
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    const auto& blocks = levels_[l].grid->block_list();
+    for (std::size_t q = 0; q < level_targets[l].size(); ++q) {
+      const Eigen::Index k = level_targets[l][q], o = static_cast<Eigen::Index>(offset[l] + q);
+      x.col(o) = levels_[l].grid->centre(blocks[static_cast<std::size_t>(k) / vtm::kB3], static_cast<int>(k % vtm::kB3));
+      u.col(o) = levels_[l].ext.col(k);
+    }
   }
   ensure_source();
   if (fmm_ && x.cols() > 0) fmm_->evaluate(x, u);
-  for (auto& blk : blocks)
-    for (int d = 0; d < 3; ++d) blk.u[d].fill(0.0);
-  for (std::size_t q = 0; q < targets.size(); ++q) {
-    auto& blk = blocks[static_cast<std::size_t>(targets[q]) / vtm::kB3];
-    const int c = static_cast<int>(targets[q] % vtm::kB3);
-    for (int d = 0; d < 3; ++d) blk.u[d][c] = u(d, static_cast<Eigen::Index>(q));
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    if (!stepping[l]) continue;
+    auto& blocks = levels_[l].grid->block_list();
+    for (auto& blk : blocks)
+      for (int d = 0; d < 3; ++d) blk.u[d].fill(0.0);
+    for (std::size_t q = 0; q < level_targets[l].size(); ++q) {
+      const Eigen::Index k = level_targets[l][q];
+      auto& blk = blocks[static_cast<std::size_t>(k) / vtm::kB3];
+      const int c = static_cast<int>(k % vtm::kB3);
+      for (int d = 0; d < 3; ++d) blk.u[d][c] = u(d, static_cast<Eigen::Index>(offset[l] + q));
+    }
   }
 }
 
@@ -167,23 +319,26 @@ void VorticityTransportWake::ensure_source() const {
   if (fmm_current_) return;
   fmm_current_ = true;
   BiotSavartSources src;
-  const auto& blocks = grid_->block_list();
   std::size_t n = 0;
-  for (const auto& b : blocks)
-    for (int c = 0; c < vtm::kB3; ++c)
-      if (b.vortical(c)) ++n;
+  for (const Level& lv : levels_)
+    for (const auto& b : lv.grid->block_list())
+      for (int c = 0; c < vtm::kB3; ++c)
+        if (b.vortical(c)) ++n;
   src.particle_position.resize(3, static_cast<Eigen::Index>(n));
   src.particle_strength.resize(3, static_cast<Eigen::Index>(n));
-  src.particle_core = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n), core());
-  const double vol = grid_->h() * grid_->h() * grid_->h();
+  src.particle_core.resize(static_cast<Eigen::Index>(n));
   Eigen::Index k = 0;
-  for (const auto& b : blocks)
-    for (int c = 0; c < vtm::kB3; ++c)
-      if (b.vortical(c)) {
-        src.particle_position.col(k) = grid_->centre(b, c);
-        src.particle_strength.col(k) = vol * Vec3(b.w[0][c], b.w[1][c], b.w[2][c]);
-        ++k;
-      }
+  for (const Level& lv : levels_) {
+    const double h = lv.grid->h(), vol = h * h * h, delta = core_factor_ * h;
+    for (const auto& b : lv.grid->block_list())
+      for (int c = 0; c < vtm::kB3; ++c)
+        if (b.vortical(c)) {
+          src.particle_position.col(k) = lv.grid->centre(b, c);
+          src.particle_strength.col(k) = vol * Vec3(b.w[0][c], b.w[1][c], b.w[2][c]);
+          src.particle_core(k) = delta;
+          ++k;
+        }
+  }
   if (n == 0) {
     fmm_.reset();
     return;
@@ -194,47 +349,77 @@ void VorticityTransportWake::ensure_source() const {
 }
 
 void VorticityTransportWake::transport(double dt, const ExternalVelocity& external) {
-  if (grid_->blocks() == 0) return;
-  deleted_ += grid_->adapt(eps_on_, eps_off_, centre_, max_distance_);
-  invalidate();
-  if (static_cast<long>(grid_->cells()) > max_cells_) {
+  std::size_t nblocks = 0, ncells = 0;
+  for (const Level& lv : levels_) {
+    nblocks += lv.grid->blocks();
+  }
+  if (nblocks == 0) return;
+  deleted_ += adapt_all();
+  for (const Level& lv : levels_) ncells += lv.grid->cells();
+  if (static_cast<long>(ncells) > max_cells_) {
     std::ostringstream os;
-    os << "vtm: the wake grid has " << grid_->cells() << " cells, more than max_cells = " << max_cells_
+    os << "vtm: the wake grid has " << ncells << " cells, more than max_cells = " << max_cells_
        << "; raise max_cells, coarsen cells_per_radius or lower max_distance_radii";
     throw Error(os.str());
   }
-  velocity_at_cells(external, true);
-  const double umax = grid_->max_speed();
-  if (!std::isfinite(umax))
-    throw Error("vtm: non-finite velocity in the wake grid (run diverged); the files written so far are kept");
-  const int n = std::max(1, static_cast<int>(std::ceil(umax * dt / (cfl_ * grid_->h()))));
+  const std::size_t L = levels_.size();
+  velocity_at_cells(external, true, std::vector<char>(L, 1));
+  // Sub-cycles: level l needs n_l sweeps of dt/n_l to keep its Courant number ≤ cfl; the wake step
+  // is cut into n = max n_l sub-cycles, and level l sweeps at n_l of them (evenly spread, the first
+  // at the start), each time with the velocity of that sub-cycle's start.
+  int n = 1;
+  for (Level& lv : levels_) {
+    const double umax = lv.grid->max_speed();
+    if (!std::isfinite(umax))
+      throw Error("vtm: non-finite velocity in the wake grid (run diverged); the files written so far are kept");
+    lv.subcycles = std::max(1, static_cast<int>(std::ceil(umax * dt / (cfl_ * lv.grid->h()))));
+    n = std::max(n, lv.subcycles);
+  }
   last_subcycles_ = n;
-  const double sub = dt / n;
+  const auto starts_at = [n](int nl, int k) {  // does a level with nl sub-steps start one at k?
+    for (int j = 0; j < nl; ++j)
+      if (static_cast<long>(j) * n / nl == k) return true;
+    return false;
+  };
+  const bool forward_all = (sweeps_++ % 2) == 0;
+  std::vector<long> level_sweeps(L, 0);
   for (int k = 0; k < n; ++k) {
+    std::vector<char> stepping(L, 0);
+    for (std::size_t l = 0; l < L; ++l) stepping[l] = starts_at(levels_[l].subcycles, k);
     if (k > 0) {
-      deleted_ += grid_->adapt(eps_on_, eps_off_, centre_, max_distance_);
-      invalidate();
-      velocity_at_cells(external, false);
+      deleted_ += adapt_all();
+      velocity_at_cells(external, false, stepping);
     }
-    const bool forward = (sweeps_++ % 2) == 0;
     invalidate();
-    for (int s = 0; s < 3; ++s) {
-      const double c = grid_->sweep(forward ? s : 2 - s, sub, limiter_);
-      if (c > 1.0 + 1e-12) {
-        std::ostringstream os;
-        os << "vtm: Courant number " << c << " > 1 in a sweep (velocity grew within the step); "
-           << "lower cfl or the time step";
-        throw Error(os.str());
+    for (std::size_t l = 0; l < L; ++l) {
+      if (!stepping[l]) continue;
+      const bool forward = L == 1 ? (k == 0 ? forward_all : (sweeps_++ % 2) == 0)
+                                  : ((level_sweeps[l]++ + (forward_all ? 0 : 1)) % 2) == 0;
+      const double sub = dt / levels_[l].subcycles;
+      for (int s = 0; s < 3; ++s) {
+        const double c = levels_[l].grid->sweep(forward ? s : 2 - s, sub, limiter_);
+        if (c > 1.0 + 1e-12) {
+          std::ostringstream os;
+          os << "vtm: Courant number " << c << " > 1 in a sweep (velocity grew within the step); "
+             << "lower cfl or the time step";
+          throw Error(os.str());
+        }
       }
     }
+    transfer();
   }
 }
 
 void VorticityTransportWake::advance(const Step& step, const Scene& scene,
                                      const VortexElements& released) {
-  for (std::size_t i = 0; i < released.size(); ++i)
-    grid_->deposit(released.start.col(static_cast<Eigen::Index>(i)),
-                   released.end.col(static_cast<Eigen::Index>(i)), released.gamma(static_cast<Eigen::Index>(i)));
+  // Each segment goes to the level that owns its midpoint; pieces that fall in cells that level
+  // does not own are then moved to their owners (transfer), so Σ ω h³ = Σ Γ ℓ on all levels.
+  for (std::size_t i = 0; i < released.size(); ++i) {
+    const Eigen::Index j = static_cast<Eigen::Index>(i);
+    const Vec3 a = released.start.col(j), b = released.end.col(j);
+    levels_[static_cast<std::size_t>(owner(0.5 * (a + b)))].grid->deposit(a, b, released.gamma(j));
+  }
+  transfer();
   invalidate();
   transport(step.dt, scene.external_velocity);
 }
@@ -246,13 +431,16 @@ void VorticityTransportWake::add_induced_velocity(PointsIn points, PointsOut out
 
 void VorticityTransportWake::write_output(const std::string& dir, const Scene&) const {
   // Cells with vorticity: x, y, z [m], omega [1/s] (CSV, one row per cell).
+  // Cells with vorticity: x, y, z [m], omega [1/s], cell size h [m] (CSV, one row per cell).
   std::ofstream f(dir + "/vtm_cells.csv");
-  f << "# vtm wake cells with nonzero vorticity, h = " << grid_->h() << " m\nx,y,z,wx,wy,wz\n";
-  for (const auto& b : grid_->block_list())
-    for (int c = 0; c < vtm::kB3; ++c)
-      if (b.vortical(c)) {
-        const Vec3 p = grid_->centre(b, c);
-        f << p.x() << "," << p.y() << "," << p.z() << "," << b.w[0][c] << "," << b.w[1][c] << ","
-          << b.w[2][c] << "\n";
-      }
+  f << "# vtm wake cells with nonzero vorticity, h = " << levels_.front().grid->h() << " m (finest of "
+    << levels_.size() << " level(s); column h per cell)\nx,y,z,wx,wy,wz,h\n";
+  for (const Level& lv : levels_)
+    for (const auto& b : lv.grid->block_list())
+      for (int c = 0; c < vtm::kB3; ++c)
+        if (b.vortical(c)) {
+          const Vec3 p = lv.grid->centre(b, c);
+          f << p.x() << "," << p.y() << "," << p.z() << "," << b.w[0][c] << "," << b.w[1][c] << ","
+            << b.w[2][c] << "," << lv.grid->h() << "\n";
+        }
 }

@@ -16,8 +16,22 @@
 // Time step: the kernel's wake step Δt is split into n sub-cycles so that the Courant number of every
 // sweep stays ≤ cfl; the velocity is recomputed at each sub-cycle (first order in time, as the VTM:
 // "at the beginning of each timestep"). Sweeps alternate X Y Z / Z Y X.
-// Limits of this version (docs/vtm.md): one grid level (no coarsening with distance; far vorticity
-// is deleted beyond max_distance), no divergence cleaning, no viscous term.
+// Nested levels (Brown & Line 2005, AIAA J 43(7):1434, §II.C): with `levels` > 1 the grid is a stack
+// of levels of cell size h_l = 2^l h_0 sharing one origin, so that each level-(l+1) cell holds exactly
+// 8 level-l cells. Every rotor c gets a finest level l_c (the reference rotor's cell size is
+// cell_size or R/cells_per_radius; with cells_per_rotor_radius every other rotor gets at least that
+// many cells per its own radius), and the level wanted at a point y is
+//   D(y) = min_c [ l_c + max(0, ⌈log2(|y − hub_c| / (level_radius · R_c))⌉) ]   (capped at the top),
+// i.e. the cell size doubles with each doubling of the distance from the nearest rotor. The levels
+// form one octree: a level-L cell is refined where D(its centre) < L, so each point of space is
+// owned by exactly one level. Each level is transported on its own cells with its own Courant
+// limit (sub-cycles); vorticity that a sweep carries into cells its level does not own is then moved
+// to the owner: summed into the coarser cell that contains it (restriction) or split equally over
+// the 8 finer cells (prolongation), both exact in Σ ω h³. All levels' cells are sources of the one
+// fast summation, each with the core δ_l = core_factor · h_l. At an interface the WAF stencil sees
+// no vorticity beyond its level's cells, so the flux there is first order; conservation is exact.
+// Limits (docs/vtm.md): no divergence cleaning, no viscous term; far vorticity is deleted beyond
+// max_distance.
 #pragma once
 #include <rotorlab/fast_summation.hpp>
 #include <rotorlab/params.hpp>
@@ -45,41 +59,74 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   bool resolves_tip_vortices() const override { return true; }
   void write_output(const std::string& dir, const rotorlab::Scene& scene) const override;
 
-  // For tests and diagnostics.
-  rotorlab::vtm::Grid& grid() {  // may change the cells: the velocity source is rebuilt
+  // For tests and diagnostics. grid() is the finest level.
+  rotorlab::vtm::Grid& grid(int level = 0) {  // may change the cells: the velocity source is rebuilt
     invalidate();
-    return *grid_;
+    return *levels_[static_cast<std::size_t>(level)].grid;
   }
-  const rotorlab::vtm::Grid& grid() const { return *grid_; }
+  const rotorlab::vtm::Grid& grid(int level = 0) const { return *levels_[static_cast<std::size_t>(level)].grid; }
+  int levels() const { return static_cast<int>(levels_.size()); }
+  /// Σ ω h³ over all levels [m³/s].
+  rotorlab::Vec3 total() const;
+  /// Level that owns point x (nested levels; 0 with one level).
+  int owner(const rotorlab::Vec3& x) const;
+  /// Moves vorticity out of the cells its level does not own into the owning level's cells.
+  void transfer();
   /// Advances the cells alone over dt with the given external velocity (no release).
   void transport(double dt, const rotorlab::ExternalVelocity& external);
   /// Marks the velocity source stale (after the cells changed); it is rebuilt when next needed.
   void invalidate() { fmm_current_ = false; }
   rotorlab::Vec3 deleted() const { return deleted_; }
+  /// Σ ω h³ and Σ |ω| h³ removed from cells inside bodies [m³/s].
+  rotorlab::Vec3 clipped() const { return clipped_; }
+  double clipped_magnitude() const { return clipped_abs_; }
   int last_subcycles() const { return last_subcycles_; }
-  double core() const;
+  double core() const;  ///< δ of the finest level [m]
 
  private:
-  void velocity_at_cells(const rotorlab::ExternalVelocity& external, bool new_step);
-  rotorlab::Points ext_ = rotorlab::Points(3, 0);  // external velocity at the cells, this step
-  std::vector<std::uint64_t> ext_keys_;            // the blocks ext_ was evaluated for
-  std::vector<char> ext_valid_;                    // per cell: ext_ evaluated this step
+  /// One grid level and the external velocity cached at its cells for the current wake step.
+  struct Level {
+    std::unique_ptr<rotorlab::vtm::Grid> grid;
+    rotorlab::Points ext = rotorlab::Points(3, 0);  // external velocity at the cells, this step
+    std::vector<std::uint64_t> ext_keys;            // the blocks ext was evaluated for
+    std::vector<char> ext_valid;                    // per cell: ext evaluated this step
+    int subcycles = 1;                              // sweeps of this level per wake step
+  };
+  /// A rotor's finest region: centre, radius (level_radius · R) and level.
+  struct Region {
+    rotorlab::Vec3 centre;
+    double radius;
+    int level;
+  };
+  void velocity_at_cells(const rotorlab::ExternalVelocity& external, bool new_step,
+                         const std::vector<char>& stepping);
+  int desired_level(const rotorlab::Vec3& y) const;
+  std::int8_t classify(int level, const rotorlab::Vec3& x) const;
+  void prolong(int level, const rotorlab::Vec3& parent, const rotorlab::Vec3& strength);
+  rotorlab::Vec3 adapt_all();
 
+  rotorlab::Params params_;  // for errors that need the scene (initialize)
   const rotorlab::Services* services_;
   double h_ = 0.0, cells_per_radius_ = 0.0, core_factor_ = 0.0, cfl_ = 0.8;
   double eps_on_ = 1e-5, eps_off_ = 1e-6, max_distance_r_ = 0.0, max_distance_ = 0.0;
   double tolerance_ = 1e-4;
   long max_cells_ = 0;
+  int nlevels_ = 1;
+  double level_radius_ = 1.25, cells_per_rotor_radius_ = 0.0;
   rotorlab::vtm::Limiter limiter_ = rotorlab::vtm::Limiter::Superbee;
   rotorlab::vtm::Deposition deposition_ = rotorlab::vtm::Deposition::Cell;
   rotorlab::Vec3 centre_ = rotorlab::Vec3::Zero();
-  std::unique_ptr<rotorlab::vtm::Grid> grid_;
+  std::vector<Level> levels_;
+  std::vector<Region> regions_;
   // The cells' Biot–Savart sum, built from the current ω when first needed (fmm_current_).
   mutable std::unique_ptr<rotorlab::FastBiotSavart> fmm_;
   mutable bool fmm_current_ = false;
   mutable std::mutex fmm_mutex_;
   void ensure_source() const;
-  rotorlab::Vec3 deleted_ = rotorlab::Vec3::Zero();
+  rotorlab::Vec3 deleted_ = rotorlab::Vec3::Zero(), clipped_ = rotorlab::Vec3::Zero();
+  double clipped_abs_ = 0.0;
+  rotorlab::InteriorTest interior_;  // the scene's body interior test (empty without bodies)
+  bool classified_ = false;          // cells carry classes (nested levels or bodies)
   long sweeps_ = 0;
   int last_subcycles_ = 0;
 };

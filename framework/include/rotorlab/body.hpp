@@ -9,6 +9,7 @@
 #include <rotorlab/velocity_source.hpp>
 
 #include <string>
+#include <vector>
 
 namespace rotorlab {
 
@@ -33,6 +34,9 @@ class ROTORLAB_VISIBLE Body : public VelocitySource {
   virtual Loads loads() const = 0;
   /// Writes surface output (C'_p, strengths) into `dir` (the run's body/ folder); called at the end.
   virtual void write_output(const std::string& dir) const {}
+  /// Sets inside[i] = 1 for each point (3×N, global [m]) inside the body's closed surfaces and leaves
+  /// the other entries alone (a wake keeps its vorticity out of there). Default: no interior.
+  virtual void mark_interior(PointsIn points, std::vector<char>& inside) const {}
 };
 
 }  // namespace rotorlab

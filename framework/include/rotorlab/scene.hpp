@@ -38,6 +38,11 @@ struct RotorView {
 /// induced velocity.
 using ExternalVelocity = std::function<void(PointsIn points, PointsOut out)>;
 
+/// Marks the points (3×N) that lie inside any body: inside[i] = 1 (others left alone). Set by the
+/// kernel from Body::mark_interior before WakeModel::initialize; a grid wake (VTM) removes the
+/// vorticity that its transport carries into a body.
+using InteriorTest = std::function<void(PointsIn points, std::vector<char>& inside)>;
+
 struct Scene {
   double time = 0.0;              ///< [s]
   long step = 0;                  ///< steps completed
@@ -49,6 +54,7 @@ struct Scene {
   std::vector<ComponentLoads> bodies;
   Coeff6 vehicle = Coeff6::Zero();  ///< vehicle C_F about the reference point, last step
   ExternalVelocity external_velocity;  ///< out += u_external(points) (see ExternalVelocity)
+  InteriorTest body_interior;          ///< marks points inside bodies (see InteriorTest)
   const RotorView* rotor(const std::string& name) const {
     for (const auto& r : rotors)
       if (r.setup && r.setup->name == name) return &r;

@@ -121,6 +121,9 @@ struct Simulation::Impl {
     scene.external_velocity = [this](PointsIn pts, PointsOut out) {
       out += onset_at(pts, wake.get());
     };
+    scene.body_interior = [this](PointsIn pts, std::vector<char>& inside) {
+      for (const auto& b : bodies) b->mark_interior(pts, inside);
+    };
     if (wake) wake->initialize(scene);
     if (cfg.trim.entry) {
       trim = host.create<TrimLaw>(*cfg.trim.entry, cfg.trim.params, services);
