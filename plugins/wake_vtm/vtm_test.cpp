@@ -364,5 +364,11 @@ TEST(VtmWake, NoVorticityInsideABody) {
   EXPECT_EQ(inside, 0);
   EXPECT_GT(w.clipped_magnitude(), 0.05);  // the vortex line crossed the sphere
   EXPECT_LT((w.total() + w.clipped() - t0).norm(), 1e-12 * t0.norm());
+  WakeDiagnostics diag;
+  w.diagnostics(diag);
+  std::map<std::string, double> d(diag.begin(), diag.end());
+  EXPECT_EQ(d.at("levels"), 1.0);
+  EXPECT_EQ(d.at("removed_in_bodies_m3_s"), w.clipped_magnitude());
+  EXPECT_EQ(d.at("level0_cell_size_m"), 0.05);
   std::printf("body interior: %.3e of |Gamma l| = %.3e removed\n", w.clipped_magnitude(), t0.norm());
 }

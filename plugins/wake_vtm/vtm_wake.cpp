@@ -444,3 +444,32 @@ void VorticityTransportWake::write_output(const std::string& dir, const Scene&) 
             << b.w[2][c] << "," << lv.grid->h() << "\n";
         }
 }
+
+void VorticityTransportWake::diagnostics(WakeDiagnostics& out) const {
+  out.emplace_back("levels", static_cast<double>(levels_.size()));
+  double abs_sum = 0.0;
+  long cells = 0, vortical = 0;
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    const vtm::Grid& g = *levels_[l].grid;
+    const double vol = g.h() * g.h() * g.h();
+    long v = 0;
+    for (const auto& b : g.block_list())
+      for (int c = 0; c < vtm::kB3; ++c)
+        if (b.vortical(c)) {
+          ++v;
+          abs_sum += vol * Vec3(b.w[0][c], b.w[1][c], b.w[2][c]).norm();
+        }
+    const std::string k = "level" + std::to_string(l) + "_";
+    out.emplace_back(k + "cell_size_m", g.h());
+    out.emplace_back(k + "cells", static_cast<double>(g.cells()));
+    out.emplace_back(k + "vortical_cells", static_cast<double>(v));
+    cells += static_cast<long>(g.cells());
+    vortical += v;
+  }
+  out.emplace_back("cells", static_cast<double>(cells));
+  out.emplace_back("vortical_cells", static_cast<double>(vortical));
+  out.emplace_back("vorticity_abs_m3_s", abs_sum);            // Σ |ω| h³ kept
+  out.emplace_back("deleted_far_m3_s", deleted_.norm());       // |Σ ω h³| deleted beyond max_distance or quiet
+  out.emplace_back("removed_in_bodies_m3_s", clipped_abs_);    // Σ |ω| h³ removed inside bodies
+  out.emplace_back("last_subcycles", static_cast<double>(last_subcycles_));
+}

@@ -58,6 +58,8 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   bool batch_evaluation() const override { return true; }
   bool resolves_tip_vortices() const override { return true; }
   void write_output(const std::string& dir, const rotorlab::Scene& scene) const override;
+  /// Levels, cell sizes and counts per level, Σ ω h³ kept, deleted far away and removed in bodies.
+  void diagnostics(rotorlab::WakeDiagnostics& out) const override;
 
   // For tests and diagnostics. grid() is the finest level.
   rotorlab::vtm::Grid& grid(int level = 0) {  // may change the cells: the velocity source is rebuilt

@@ -11,8 +11,14 @@
 #include <rotorlab/velocity_source.hpp>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace rotorlab {
+
+/// Named scalars that describe a wake's state at the end of a run (cell counts, deleted vorticity),
+/// written to summary.json under "wake"; names carry their unit as a suffix where they have one.
+using WakeDiagnostics = std::vector<std::pair<std::string, double>>;
 
 class ROTORLAB_VISIBLE WakeModel : public VelocitySource {
  public:
@@ -27,6 +33,8 @@ class ROTORLAB_VISIBLE WakeModel : public VelocitySource {
   /// Writes model-specific output files (geometry, fields) into `dir` (the run's wake/ folder);
   /// called at the end.
   virtual void write_output(const std::string& dir, const Scene& scene) const {}
+  /// Appends the wake's diagnostics (see WakeDiagnostics); called at the end.
+  virtual void diagnostics(WakeDiagnostics& out) const {}
 };
 
 }  // namespace rotorlab

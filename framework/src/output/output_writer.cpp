@@ -92,6 +92,11 @@ void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHo
   }
   j.end_object();
   j.end_object();
+  if (!r.wake.empty()) {
+    j.begin_object("wake");
+    for (const auto& [name, v] : r.wake) j.value(name, v);
+    j.end_object();
+  }
   j.value("wall_time_s", r.wall_time);
   j.value("threads", static_cast<long>(omp_get_max_threads()));
   j.end_object();

@@ -356,6 +356,7 @@ RunResult Simulation::run() {
     }
     res.components.push_back(c);
   }
+  if (s.wake) s.wake->diagnostics(res.wake);
   res.controls = s.controls;
   if (s.trim) res.trim = s.trim->status();
   res.steps = N;

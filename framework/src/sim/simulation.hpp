@@ -45,6 +45,7 @@ struct RunResult {
   TrimStatus trim;
   long steps = 0;
   double wall_time = 0.0;
+  WakeDiagnostics wake;  ///< the wake model's end-of-run diagnostics
 };
 
 class ROTORLAB_API Simulation {
