@@ -6,6 +6,7 @@ set(ROTORLAB_KERNEL_SOURCES
   src/config/diagnostics.cpp
   src/config/case_config.cpp
   src/plugin/plugin_host.cpp
+  src/plugin/error.cpp
   src/airfoil/airfoil_table.cpp
   src/airfoil/c81.cpp
   src/sim/rotor_geometry.cpp

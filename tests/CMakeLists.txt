@@ -27,3 +27,28 @@ rotorlab_add_test(integration_test SOURCES integration/run_case.cpp integration/
   integration/invalid_configs_test.cpp LABELS integration)
 target_include_directories(integration_test PRIVATE ${PROJECT_SOURCE_DIR}/framework/src ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(integration_test diverging_blade_plugin ${ROTORLAB_ALL_PLUGINS})
+
+# Command tests: the real `rotorlab` binary, its exit code (a signal fails) and a line of its stderr
+# (tests/cli/expect_exit.sh CODE MESSAGE COMMAND...).
+function(rotorlab_cli_test name code message)
+  add_test(NAME ${name} COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.sh ${code} ${message}
+    $<TARGET_FILE:rotorlab> ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS unit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+set(ROTORLAB_CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+
+# Issue 19: errors raised inside plugins end with their exit code, not a signal.
+if(TARGET body_vortex_panels)
+  foreach(f stl obj)
+    rotorlab_cli_test(cli_plugin_config_error_${f}_run 2 "tests/fixtures/cli/malformed.${f}:5:1: error:"
+      run tests/fixtures/cli/malformed_${f}.yaml -o ${ROTORLAB_CLI_OUT}/malformed_${f})
+    rotorlab_cli_test(cli_plugin_config_error_${f}_check 2 "tests/fixtures/cli/malformed.${f}:5:1: error:"
+      check tests/fixtures/cli/malformed_${f}.yaml)
+  endforeach()
+endif()
+if(TARGET wake_vtm)
+  rotorlab_cli_test(cli_plugin_run_error_exits_1 1
+    "rotorlab: error: vtm: the wake grid has 36864 cells, more than max_cells = 1000"
+    run configs/validation/caradonna_tung_hover_vtm.yaml -o ${ROTORLAB_CLI_OUT}/vtm_max_cells
+    --set wake.max_cells=1000 --set time.revolutions=1 --set time.steps_per_rev=12)
+endif()

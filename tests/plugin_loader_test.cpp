@@ -1,9 +1,14 @@
 // The plugin loader: real libraries load and register their types; a stale-ABI library is refused
 // with a message naming the file and both ABI versions.
+#include "config/validate.hpp"
+#include "config/yaml_loader.hpp"
 #include "plugin/plugin_host.hpp"
+
+#include <rotorlab/body.hpp>
 
 #include <gtest/gtest.h>
 
+#include <exception>
 #include <string>
 
 using namespace rotorlab;
@@ -55,4 +60,43 @@ TEST(PluginLoader, RejectsALibraryThatIsNotAPlugin) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), "'" + f + "' is not a rotorlab plugin (no rotorlab_abi_version symbol)");
   }
+}
+
+namespace {
+struct NullServices final : Services {
+  void log(LogLevel, const std::string&) const override {}
+  std::string output_dir() const override { return ""; }
+  std::shared_ptr<const AirfoilTable> airfoil(const std::string&) const override { return nullptr; }
+};
+}  // namespace
+
+// Issue 19: a ConfigError thrown by plugin code (a malformed mesh) is destroyed after its library
+// is unloaded; its destructor and vtable are kernel code, so this must not crash.
+TEST(PluginLoader, AnExceptionFromAPluginOutlivesItsLibrary) {
+  std::exception_ptr thrown;
+  {
+    PluginHost host;
+    host.load_library(kPlugins + "libbody_vortex_panels.so");
+    const TypeEntry* e = host.find("body", "vortex_panels");
+    ASSERT_NE(e, nullptr);
+    std::vector<Diagnostic> d;
+    const Params p = validate_block(parse_yaml("geometry: mesh\nmesh_file: tests/fixtures/cli/malformed.stl\n",
+                                               "<test>"), e->schema, "bodies.body", d);
+    ASSERT_TRUE(d.empty());
+    NullServices services;
+    try {
+      host.create<Body>(*e, p, services);
+    } catch (...) {
+      thrown = std::current_exception();
+    }
+  }  // the host unloads the plugin here
+  ASSERT_TRUE(thrown);
+  try {
+    std::rethrow_exception(thrown);
+  } catch (const ConfigError& err) {
+    ASSERT_EQ(err.diagnostics().size(), 1u);
+    EXPECT_EQ(err.diagnostics()[0].format(),
+              "tests/fixtures/cli/malformed.stl:5:1: error: 'vertex' needs three finite numbers");
+  }
+  thrown = nullptr;  // destroys the exception object
 }

@@ -5,6 +5,8 @@
 //    every Diagnostic found, each with file:line:col, the offending key path and a hint; the command
 //    prints them GCC-style and exits with code 2.
 //  * Error — a run-time failure (divergence, NaN, a plugin that threw), with context.
+// Both destructors are defined in the kernel library, so the vtable, typeinfo and destructor of an
+// exception thrown by a plugin are kernel code, not code of the library that threw it.
 // ROTORLAB_ASSERT is for programmer invariants only and is compiled out in release builds.
 #pragma once
 #include <rotorlab/export.hpp>
@@ -51,6 +53,7 @@ class ROTORLAB_VISIBLE ConfigError : public std::runtime_error {
   explicit ConfigError(std::vector<Diagnostic> d)
       : std::runtime_error(join(d)), diagnostics_(std::move(d)) {}
   explicit ConfigError(Diagnostic d) : ConfigError(std::vector<Diagnostic>{std::move(d)}) {}
+  ~ConfigError() override;  // defined in the kernel library (the key function)
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
 
  private:
@@ -66,6 +69,7 @@ class ROTORLAB_VISIBLE ConfigError : public std::runtime_error {
 class ROTORLAB_VISIBLE Error : public std::runtime_error {
  public:
   explicit Error(const std::string& what) : std::runtime_error(what) {}
+  ~Error() override;  // defined in the kernel library (the key function)
 };
 
 }  // namespace rotorlab

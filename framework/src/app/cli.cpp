@@ -149,11 +149,10 @@ CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& ser
 
 namespace {
 
-int cmd_run(const std::vector<std::string>& args, bool check_only) {
+int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& host) {
   CaseArgs a;
   const std::string err = parse_case_args(args, 1, a, !check_only);
   if (!err.empty()) return usage_error(err);
-  PluginHost host;
   host.load_default_paths();
   for (const auto& w : host.warnings()) std::fprintf(stderr, "[rotorlab] warning: %s\n", w.c_str());
   KernelServices services(check_only ? "" : a.out, a.quiet, a.quick || env_quick());
@@ -203,7 +202,7 @@ int cmd_run(const std::vector<std::string>& args, bool check_only) {
 }
 
 // `rotorlab bench case CASE [--repeat N] [--set ...] [--quick] --json`: times whole runs.
-int cmd_bench_case(const std::vector<std::string>& args) {
+int cmd_bench_case(const std::vector<std::string>& args, PluginHost& host) {
   CaseArgs a;
   int repeat = 3;
   bool json = false;
@@ -224,7 +223,6 @@ int cmd_bench_case(const std::vector<std::string>& args) {
   }
   const std::string err = parse_case_args(rest, 1, a, false);
   if (!err.empty()) return usage_error(err);
-  PluginHost host;
   host.load_default_paths();
   const std::string dir = (fs::temp_directory_path() / ("rotorlab_bench_" + std::to_string(::getpid()))).string();
   KernelServices services(dir, true, a.quick || env_quick());
@@ -249,8 +247,7 @@ int cmd_bench_case(const std::vector<std::string>& args) {
   return 0;
 }
 
-int cmd_plugins() {
-  PluginHost host;
+int cmd_plugins(PluginHost& host) {
   host.load_default_paths();
   for (const auto& w : host.warnings()) std::fprintf(stderr, "[rotorlab] warning: %s\n", w.c_str());
   std::printf("%-6s %-20s %-24s %-8s %s\n", "kind", "type", "plugin", "version", "summary");
@@ -270,7 +267,7 @@ std::vector<std::pair<std::string, ParamSchema>> kernel_schemas() {
           {"time", time_schema()}, {"output", output_schema()}};
 }
 
-int cmd_describe(const std::vector<std::string>& args) {
+int cmd_describe(const std::vector<std::string>& args, PluginHost& host) {
   DescribeFormat fmt = DescribeFormat::Text;
   std::string what;
   bool all = false;
@@ -281,7 +278,6 @@ int cmd_describe(const std::vector<std::string>& args) {
     else if (args[i][0] == '-') return usage_error("unknown option '" + args[i] + "'; valid: --markdown, --json, --all");
     else what = args[i];
   }
-  PluginHost host;
   host.load_default_paths();
   if (all) {
     std::string out = fmt == DescribeFormat::Markdown
@@ -330,18 +326,21 @@ int cli_main(const std::vector<std::string>& args) {
     return args.empty() ? 2 : 0;
   }
   const std::string& cmd = args[0];
+  // The host outlives the handlers below: an exception thrown by plugin code is destroyed at the
+  // end of its handler, before the host unloads any library.
+  PluginHost host;
   try {
     if (cmd == "--version") {
       std::printf("rotorlab %s (plugin ABI %d)\n", ROTORLAB_VERSION_STRING, kPluginAbiVersion);
       return 0;
     }
-    if (cmd == "run") return cmd_run(args, false);
-    if (cmd == "check") return cmd_run(args, true);
-    if (cmd == "plugins" || cmd == "--list-plugins") return cmd_plugins();
-    if (cmd == "describe") return cmd_describe(args);
+    if (cmd == "run") return cmd_run(args, false, host);
+    if (cmd == "check") return cmd_run(args, true, host);
+    if (cmd == "plugins" || cmd == "--list-plugins") return cmd_plugins(host);
+    if (cmd == "describe") return cmd_describe(args, host);
     if (cmd == "bench") {
       if (args.size() < 2) return usage_error("bench needs a benchmark name; valid: velocity, case");
-      if (args[1] == "case") return cmd_bench_case(std::vector<std::string>(args.begin() + 2, args.end()));
+      if (args[1] == "case") return cmd_bench_case(std::vector<std::string>(args.begin() + 2, args.end()), host);
 #ifdef ROTORLAB_HAVE_BENCH_VELOCITY
       if (args[1] == "velocity") return bench_velocity(std::vector<std::string>(args.begin() + 2, args.end()));
 #endif
@@ -355,6 +354,9 @@ int cli_main(const std::vector<std::string>& args) {
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rotorlab: error: %s\n", e.what());
+    return 1;
+  } catch (...) {
+    std::fprintf(stderr, "rotorlab: error: an exception that is not a std::exception\n");
     return 1;
   }
   return usage_error("unknown command '" + cmd + "'; " +

@@ -8,7 +8,8 @@
 //
 // Lifetime: the host is created first and destroyed last. Its libraries are declared before the
 // registry so that they are unloaded after every factory and schema that points into them; all
-// plugin objects (owned by Simulation) must be destroyed before the host.
+// plugin objects (owned by Simulation) must be destroyed before the host, and so must every
+// exception a plugin threw (cli_main owns the host outside its try block).
 #pragma once
 #include <rotorlab/export.hpp>
 #include <rotorlab/plugin.hpp>
