@@ -52,3 +52,24 @@ if(TARGET wake_vtm)
     run configs/validation/caradonna_tung_hover_vtm.yaml -o ${ROTORLAB_CLI_OUT}/vtm_max_cells
     --set wake.max_cells=1000 --set time.revolutions=1 --set time.steps_per_rev=12)
 endif()
+
+# Issue 19: integers beyond int or the schema, and step counts beyond the limits, are bad input.
+set(ct configs/validation/caradonna_tung_hover.yaml)
+rotorlab_cli_test(cli_int_blades_beyond_int 2 "rotors.rotor.blades: value 2147483648 is out of range: must be in [1, 64]"
+  run ${ct} -o ${ROTORLAB_CLI_OUT}/blades --set rotors.rotor.blades=2147483648)
+rotorlab_cli_test(cli_int_stations_beyond_int 2 "blade.stations: value 2147483648 is out of range: must be in [2, 1000]"
+  run ${ct} -o ${ROTORLAB_CLI_OUT}/stations --set blade.stations=2147483648)
+rotorlab_cli_test(cli_int_steps_per_rev_beyond_int 2
+  "time.steps_per_rev: value 2147483648 is out of range: must be in [4, 100000]"
+  check ${ct} --set time.steps_per_rev=2147483648)
+rotorlab_cli_test(cli_int_average_revs_beyond_int 2
+  "time.average_revs: value 2147483648 is out of range: must be <= 2147483647 (the range of int)"
+  check ${ct} --set time.average_revs=2147483648)
+rotorlab_cli_test(cli_steps_beyond_limit 2
+  "time.revolutions: revolutions × steps_per_rev = 3.6e+19 wake steps, more than the limit of 10000000"
+  run ${ct} -o ${ROTORLAB_CLI_OUT}/revolutions --set time.revolutions=1e18)
+rotorlab_cli_test(cli_substeps_beyond_limit 2
+  "time.substeps: steps × substeps = 360000360 blade sub-steps, more than the limit of 100000000"
+  check ${ct} --set time.substeps=1000001)
+rotorlab_cli_test(cli_no_wake_step 2 "time.revolutions: revolutions × steps_per_rev = 0.036 rounds to no wake step"
+  check ${ct} --set time.revolutions=0.001)

@@ -8,7 +8,7 @@ using namespace rotorlab;
 ParamSchema BladeElement::schema() {
   ParamSchema s("Rigid-blade strip theory with 360-degree airfoil tables, Prandtl-Glauert and tip loss. "
                 "Sheds no vorticity.");
-  s.optional<int>("stations", 40, "Radial strips per blade").min(2);
+  s.optional<int>("stations", 40, "Radial strips per blade").range(2, 1000);
   s.optional<std::string>("spacing", "uniform", "Strip spacing").one_of({"uniform", "cosine"});
   s.optional<std::string>("tip_loss", "prandtl", "Tip-loss model").one_of({"none", "factor", "prandtl"});
   s.optional<double>("tip_loss_factor", 0.97, "B for tip_loss: factor (lift zero beyond B·R)", "-")

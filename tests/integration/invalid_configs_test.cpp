@@ -2,7 +2,17 @@
 // code 2, and leave nothing in the output directory that could pass for a result.
 #include "integration/run_case.hpp"
 
+#include "app/cli.hpp"
+#include "config/case_config.hpp"
+#include "plugin/plugin_host.hpp"
+#include "sim/simulation.hpp"
+
+#include <rotorlab/airfoil.hpp>
+#include <rotorlab/services.hpp>
+
 #include <gtest/gtest.h>
+
+#include <unistd.h>
 
 #include <filesystem>
 #include <sstream>
@@ -55,4 +65,38 @@ TEST(Docs, PluginReferenceIsCurrent) {
   ASSERT_EQ(r.exit_code, 0);
   EXPECT_TRUE(out == read_file(std::string(ROTORLAB_SOURCE_DIR) + "/docs/plugins.md"))
       << "docs/plugins.md is stale: run build/bin/rotorlab describe --all --markdown > docs/plugins.md";
+}
+
+namespace {
+struct TestServices final : rotorlab::Services {
+  explicit TestServices(std::string dir) : dir_(std::move(dir)) {}
+  void log(rotorlab::LogLevel, const std::string&) const override {}
+  std::string output_dir() const override { return dir_; }
+  std::shared_ptr<const rotorlab::AirfoilTable> airfoil(const std::string& path) const override {
+    return std::make_shared<const rotorlab::AirfoilTable>(rotorlab::AirfoilTable::read(path));
+  }
+  std::string dir_;
+};
+}  // namespace
+
+// Issue 19: a run whose averaging window holds no step fails instead of reporting zero coefficients
+// with "ok" (validation keeps at least one step; this guards the time loop itself).
+TEST(Limits, AnEmptyAveragingWindowFailsTheRun) {
+  const std::string dir = (fs::temp_directory_path() / ("rotorlab_empty_window_" + std::to_string(::getpid()))).string();
+  fs::create_directories(dir);
+  rotorlab::PluginHost host;
+  host.load_default_paths();
+  TestServices services(dir);
+  rotorlab::CaseArgs a;
+  a.file = "configs/validation/caradonna_tung_hover.yaml";
+  rotorlab::CaseConfig cfg = rotorlab::prepare_case(a, host, services);
+  cfg.time.steps = 0;
+  rotorlab::Simulation sim(cfg, host, services, rotorlab::RunOptions{dir, true});
+  try {
+    sim.run();
+    ADD_FAILURE() << "the run ended without an error";
+  } catch (const rotorlab::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "no step fell in the averaging window (time.average_revs): nothing to average");
+  }
+  fs::remove_all(dir);
 }

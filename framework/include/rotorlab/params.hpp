@@ -10,11 +10,16 @@
 //
 // Units: keys ending in `_deg` are given in degrees in YAML and are stored in radians in Params
 // under the same key (get<double>("twist_deg") returns radians). All other keys are SI.
+//
+// Integers: a ParamType::Int value (declared as int or long) is accepted only within the range of
+// C++ int and the schema's bounds, so get<int> never truncates; get<int> of a value set outside
+// that range fails (ConfigError at the key) instead of cutting it.
 #pragma once
 #include <rotorlab/error.hpp>
 #include <rotorlab/export.hpp>
 #include <rotorlab/types.hpp>
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -181,7 +186,11 @@ template <class T> T Params::get(const std::string& key) const {
   if (it == values_.end()) fail(key, "parameter is not set");
   const ParamValue& v = it->second;
   if constexpr (std::is_same_v<T, int>) {
-    if (auto p = std::get_if<long>(&v)) return static_cast<int>(*p);
+    if (auto p = std::get_if<long>(&v)) {
+      if (*p < std::numeric_limits<int>::min() || *p > std::numeric_limits<int>::max())
+        fail(key, "value " + std::to_string(*p) + " is out of the range of int");
+      return static_cast<int>(*p);
+    }
   } else if constexpr (std::is_same_v<T, double>) {
     if (auto p = std::get_if<double>(&v)) return *p;
     if (auto p = std::get_if<long>(&v)) return static_cast<double>(*p);

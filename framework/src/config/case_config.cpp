@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 namespace rotorlab {
 
@@ -49,7 +50,7 @@ ParamSchema rotor_schema() {
   s.optional_nodefault<double>("rpm", "Rotational speed", "rpm").positive();
   s.optional_nodefault<double>("omega", "Rotational speed Ω", "rad/s").positive();
   s.optional_nodefault<double>("tip_speed", "Tip speed ΩR", "m/s").positive();
-  s.required<int>("blades", "Number of blades Nb").min(1);
+  s.required<int>("blades", "Number of blades Nb").range(1, 64);
   s.optional<double>("phase_deg", 0.0, "Azimuth of blade 0 at t = 0", "deg");
   s.required<double>("radius", "Rotor radius R", "m").positive();
   s.optional<double>("root_cutout", 0.0, "Start of the lifting blade, r0/R", "-").range(0.0, 0.95);
@@ -76,7 +77,7 @@ ParamSchema time_schema() {
   ParamSchema s("Time stepping. With rotors: revolutions and steps_per_rev of the reference rotor; "
                 "without: steps and dt.");
   s.optional_nodefault<double>("revolutions", "Reference-rotor revolutions to simulate", "-").positive();
-  s.optional<int>("steps_per_rev", 72, "Wake steps per reference-rotor revolution").min(4);
+  s.optional<int>("steps_per_rev", 72, "Wake steps per reference-rotor revolution").range(4, 100000);
   s.optional<int>("substeps", 1, "Blade sub-steps per wake step (reference study §2.7)").min(1);
   s.optional<int>("average_revs", 1, "Whole revolutions averaged for the summary").min(1);
   s.optional_nodefault<int>("steps", "Number of steps (cases without rotors)").min(1);
@@ -93,6 +94,12 @@ ParamSchema output_schema() {
 }
 
 namespace {
+
+std::string number_text(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 const std::vector<std::string> kTopKeys{"name", "description", "plugins", "flight", "reference",
                                         "rotors", "blade", "wake", "trim", "bodies", "vehicle",
@@ -421,7 +428,16 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
               "missing required key (double, -)", "number of reference-rotor revolutions");
     } else if (omega > 0) {
       t.revolutions = tp.get<double>("revolutions");
-      t.steps = std::lround(t.revolutions * t.steps_per_rev);
+      const double steps = t.revolutions * t.steps_per_rev;
+      if (steps > static_cast<double>(kMaxSteps))
+        b.error(tp.location("revolutions"), "time.revolutions",
+                "revolutions × steps_per_rev = " + number_text(steps) + " wake steps, more than the limit of " +
+                    std::to_string(kMaxSteps), "lower revolutions or steps_per_rev");
+      else if (std::lround(steps) < 1)
+        b.error(tp.location("revolutions"), "time.revolutions",
+                "revolutions × steps_per_rev = " + number_text(steps) + " rounds to no wake step");
+      else
+        t.steps = std::lround(steps);
       t.dt = 2.0 * kPi / (omega * t.steps_per_rev);
       if (t.average_revs > t.revolutions)
         b.error(tp.location("average_revs"), "time.average_revs",
@@ -434,8 +450,15 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
     } else {
       t.steps = tp.get<int>("steps");
       t.dt = tp.get<double>("dt");
+      if (t.steps > kMaxSteps)
+        b.error(tp.location("steps"), "time.steps",
+                std::to_string(t.steps) + " wake steps, more than the limit of " + std::to_string(kMaxSteps));
     }
   }
+  if (t.steps <= kMaxSteps && t.steps * t.substeps > kMaxSubsteps)
+    b.error(tp.location("substeps"), "time.substeps",
+            "steps × substeps = " + std::to_string(t.steps * t.substeps) + " blade sub-steps, more than the limit of " +
+                std::to_string(kMaxSubsteps), "lower substeps, revolutions or steps_per_rev");
   c.blade_maps = op.get_or<bool>("blade_maps", true);
   c.blade_map_revs = op.get_or<int>("blade_map_revs", 1);
   if (const ConfigNode* pl = root.find("plugins"); pl && !pl->is_seq())

@@ -38,6 +38,10 @@ struct MixingRow {
   Eigen::VectorXd row;
 };
 
+/// Limits of one run (docs/configuration.md §Limits): wake steps, and wake steps × blade sub-steps.
+inline constexpr long kMaxSteps = 10'000'000;
+inline constexpr long kMaxSubsteps = 100'000'000;
+
 struct TimeConfig {
   double revolutions = 0.0;
   int steps_per_rev = 0;

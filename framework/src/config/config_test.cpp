@@ -124,3 +124,40 @@ TEST(Diagnostics, ClosestMatch) {
   EXPECT_EQ(closest_match("zzzz", {"uniform_inflow", "vtm"}), "");
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3);
 }
+
+// Issue 19: an integer is checked against the range of int before the schema's bounds, never cut
+// to int (4294967298 had become 2 blades, 2147483648 a negative count).
+TEST(Validate, IntegersBeyondTheRangeOfIntAreRejected) {
+  ConfigNode n = parse_yaml("blades: 4294967298\nradius: 1\n", "c.yaml");
+  std::vector<Diagnostic> d;
+  validate_block(n, demo_schema(), "x", d);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].format(), "c.yaml:1:9: error: x.blades: value 4294967298 is out of range: must be <= "
+                           "2147483647 (the range of int)");
+  for (const char* v : {"2147483648", "99999999999999999999"}) {
+    d.clear();
+    validate_block(parse_yaml(std::string("blades: ") + v + "\nradius: 1\n", "c.yaml"), demo_schema(), "x", d);
+    ASSERT_EQ(d.size(), 1u) << v;
+    EXPECT_EQ(d[0].message, std::string("value ") + v + " is out of range: must be <= 2147483647 (the range of int)");
+  }
+  d.clear();  // below int, with a schema minimum: the schema's bound is the one stated
+  validate_block(parse_yaml("blades: -99999999999999999999\nradius: 1\n", "c.yaml"), demo_schema(), "x", d);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].message, "value -99999999999999999999 is out of range: must be >= 1");
+  d.clear();
+  Params p = validate_block(parse_yaml("blades: 2147483647\nradius: 1\n", "c.yaml"), demo_schema(), "x", d);
+  EXPECT_TRUE(d.empty());
+  EXPECT_EQ(p.get<int>("blades"), 2147483647);
+}
+
+TEST(Params, GetIntRefusesAValueOutsideInt) {
+  Params p("wake", SourceLocation{"c.yaml", 1, 1});
+  p.set("cells", 4294967298L, SourceLocation{"c.yaml", 3, 8});
+  try {
+    (void)p.get<int>("cells");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.diagnostics()[0].format(), "c.yaml:3:8: error: wake.cells: value 4294967298 is out of the range of int");
+  }
+  EXPECT_EQ(p.get<long>("cells"), 4294967298L);
+}

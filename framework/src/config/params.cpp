@@ -3,8 +3,11 @@
 #include "config/diagnostics.hpp"
 #include "config/validate.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 namespace rotorlab {
@@ -73,15 +76,20 @@ bool parse_double(const std::string& s, double& out) {
   return !is.fail() && is.eof() && std::isfinite(out);
 }
 
-bool parse_long(const std::string& s, long& out) {
-  if (s.empty()) return false;
-  std::size_t pos = 0;
-  try {
-    out = std::stol(s, &pos);
-  } catch (...) {
-    return false;
-  }
-  return pos == s.size();
+enum class IntParse { Ok, NotAnInteger, TooLarge, TooSmall };
+
+// An integer that fits C++ int: every ParamType::Int value is read as int by some plugin.
+IntParse parse_int(const std::string& s, long& out) {
+  std::size_t i = s.size() > 1 && (s[0] == '-' || s[0] == '+') ? 1 : 0;
+  if (i == s.size()) return IntParse::NotAnInteger;
+  for (std::size_t k = i; k < s.size(); ++k)
+    if (s[k] < '0' || s[k] > '9') return IntParse::NotAnInteger;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), nullptr, 10);
+  if ((errno == ERANGE && s[0] != '-') || v > std::numeric_limits<int>::max()) return IntParse::TooLarge;
+  if (errno == ERANGE || v < std::numeric_limits<int>::min()) return IntParse::TooSmall;
+  out = static_cast<long>(v);
+  return IntParse::Ok;
 }
 
 std::string describe_node(const ConfigNode& n) {
@@ -188,9 +196,14 @@ Params validate_block(const ConfigNode& block, const ParamSchema& schema, const 
         break;
       case ParamType::Int: {
         long v = 0;
-        if (!n.is_scalar() || !parse_long(n.scalar, v)) {
+        const IntParse r = n.is_scalar() ? parse_int(n.scalar, v) : IntParse::NotAnInteger;
+        if (r == IntParse::NotAnInteger) {
           c.error(n.loc, "expected an integer, got " + describe_node(n));
-        } else if (!in_bounds(*spec, static_cast<double>(v))) {
+        } else if ((r == IntParse::TooLarge && !spec->max) || (r == IntParse::TooSmall && !spec->min)) {
+          const std::string what = r == IntParse::TooLarge ? "<= " + std::to_string(std::numeric_limits<int>::max())
+                                                           : ">= " + std::to_string(std::numeric_limits<int>::min());
+          c.error(n.loc, "value " + n.scalar + " is out of range: must be " + what + " (the range of int)");
+        } else if (r != IntParse::Ok || !in_bounds(*spec, static_cast<double>(v))) {
           c.error(n.loc, "value " + n.scalar + " is out of range: must be " + bounds_text(*spec));
         } else {
           p.set(e.key, v, n.loc);

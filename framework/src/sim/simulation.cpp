@@ -345,12 +345,11 @@ RunResult Simulation::run() {
   }
   if (!s.bodies.empty()) fs::create_directories(fs::path(s.opts.output_dir) / "body");
   for (const auto& b : s.bodies) b->write_output((fs::path(s.opts.output_dir) / "body").string());
+  if (s.n_avg == 0) throw Error("no step fell in the averaging window (time.average_revs): nothing to average");
   for (auto& c : s.sums) {
-    if (s.n_avg > 0) {
-      c.ct /= static_cast<double>(s.n_avg);
-      c.cp /= static_cast<double>(s.n_avg);
-      c.cf /= static_cast<double>(s.n_avg);
-    }
+    c.ct /= static_cast<double>(s.n_avg);
+    c.cp /= static_cast<double>(s.n_avg);
+    c.cf /= static_cast<double>(s.n_avg);
     res.components.push_back(c);
   }
   res.controls = s.controls;
