@@ -153,5 +153,19 @@ TEST(MeshIo, MalformedMeshesReportFileAndLine) {
   EXPECT_THROW(read_mesh(temp_file("x.ply", "ply\n")), ConfigError);
 }
 
+// Issue 19: coordinates far beyond the tolerance (a huge radius, 1e300 over 1e-9) quantise to
+// bucket indices that had overflowed the signed hash (UBSan); they merge as any others do.
+TEST(PanelMeshMerge, HugeCoordinatesMergeWithoutOverflow) {
+  for (const double r : {1e300, 1e30, 1.0}) {
+    PanelMesh m;
+    const Vec3 a(r, 0, 0), b(r, 0.5 * r, 0), c(r, 0, 0.5 * r), d(-r, -r, -r);
+    m.add_panel(m.add_vertex(a), m.add_vertex(b), m.add_vertex(c));
+    m.add_panel(m.add_vertex(a), m.add_vertex(c), m.add_vertex(d));
+    m.merge_vertices(1e-9);
+    EXPECT_EQ(m.vertices.size(), 4u) << r;
+    EXPECT_EQ(m.size(), 2) << r;
+  }
+}
+
 }  // namespace
 }  // namespace rotorlab::panels

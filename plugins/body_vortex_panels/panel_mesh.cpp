@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <unordered_map>
@@ -73,16 +74,24 @@ void PanelMesh::transform(const Mat3& R, const Vec3& t) {
 void PanelMesh::merge_vertices(double tol) {
   // Bucket by quantised position; compare within the 27 neighbouring buckets.
   const double h = std::max(tol, 1e-300);
-  std::unordered_map<long long, std::vector<int>> grid;
-  auto key = [h](long long i, long long j, long long k) {
-    return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
+  // Bucket indices are clamped well inside long long (huge coordinates over a small tolerance,
+  // or a non-finite quotient, share the end buckets) and hashed in unsigned arithmetic, which
+  // wraps: no signed overflow for any radius.
+  auto bucket = [h](double c) {
+    const double q = std::round(c / h);
+    constexpr double kMax = 4.0e18;
+    return std::isnan(q) ? 0LL : static_cast<long long>(std::clamp(q, -kMax, kMax));
+  };
+  std::unordered_map<std::uint64_t, std::vector<int>> grid;
+  auto key = [](long long i, long long j, long long k) {
+    return (static_cast<std::uint64_t>(i) * 73856093u) ^ (static_cast<std::uint64_t>(j) * 19349663u) ^
+           (static_cast<std::uint64_t>(k) * 83492791u);
   };
   std::vector<int> map(vertices.size());
   std::vector<Vec3> kept;
   for (std::size_t v = 0; v < vertices.size(); ++v) {
     const Vec3& x = vertices[v];
-    const long long i = std::llround(x.x() / h), j = std::llround(x.y() / h),
-                    k = std::llround(x.z() / h);
+    const long long i = bucket(x.x()), j = bucket(x.y()), k = bucket(x.z());
     int found = -1;
     for (long long di = -1; di <= 1 && found < 0; ++di)
       for (long long dj = -1; dj <= 1 && found < 0; ++dj)

@@ -35,7 +35,9 @@ namespace rotorlab {
 class VortexPanels final : public Body {
  public:
   static ParamSchema schema();
+  /// Keeps a reference to `services`, which must outlive the body (never a temporary).
   VortexPanels(const Params& params, const Services& services);
+  VortexPanels(const Params& params, const Services&& services) = delete;
 
   void initialize(const BodySetup& setup, const FlightCondition& flight) override;
   const Points& control_points() const override;

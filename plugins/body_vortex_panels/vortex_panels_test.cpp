@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -23,6 +24,12 @@ class TestServices final : public Services {
   std::string output_dir() const override { return ::testing::TempDir(); }
   std::shared_ptr<const AirfoilTable> airfoil(const std::string&) const override { return nullptr; }
 };
+
+// The body keeps a reference to its services, so they outlive every body of the tests (a
+// temporary here had left five tests with a dangling reference, issue 19).
+const TestServices kServices;
+static_assert(!std::is_constructible_v<VortexPanels, const Params&, TestServices&&>,
+              "a temporary Services would dangle");
 
 /// Schema defaults plus overrides, as the kernel would pass them (`_deg` keys in radians).
 Params make_params(const std::map<std::string, ParamValue>& over) {
@@ -89,7 +96,7 @@ TEST(VortexPanelsPlugin, RectangularWingLiftMatchesLiftingLine) {
   VortexPanels w(make_params({{"geometry", std::string("naca_wing")}, {"chord", 1.0}, {"span", 6.0},
                               {"incidence_deg", 5.0}, {"panels_chordwise", 16L},
                               {"panels_spanwise", 20L}}),
-                 TestServices());
+                 kServices);
   const FlightCondition f = flight(10.0);
   w.initialize(setup("wing"), f);
   run_steps(w, f, 1);
@@ -112,7 +119,7 @@ double tailplane_lift(double incidence_deg) {
                               {"panels_around", 16L}, {"panels_chordwise", 8L},
                               {"panels_spanwise", 6L},
                               {"tailplane_incidence_deg", incidence_deg}}),
-                 TestServices());
+                 kServices);
   const FlightCondition f = flight(30.0);
   b.initialize(setup("abc"), f);
   run_steps(b, f, 1);
@@ -140,7 +147,7 @@ TEST(VortexPanelsPlugin, AbcTailplaneLiftChangesSignWithIncidence) {
 
 TEST(VortexPanelsPlugin, SphereWritesSurfaceAndCentrelineFiles) {
   // C_p on the top centreline (x/ℓ, mean, RMS, C_p) against 1 − 9/4 sin²θ: max error ≤ 0.02.
-  VortexPanels b(make_params({{"geometry", std::string("sphere")}, {"radius", 0.5}}), TestServices());
+  VortexPanels b(make_params({{"geometry", std::string("sphere")}, {"radius", 0.5}}), kServices);
   const FlightCondition f = flight(20.0);
   b.initialize(setup("sphere"), f);
   run_steps(b, f, 3);
@@ -192,7 +199,7 @@ std::string run_pulsing_sphere(const std::string& tag, double omega, double aver
   VortexPanels b(make_params({{"geometry", std::string("sphere")}, {"radius", 0.5},
                               {"panels_axial", 16L}, {"panels_around", 16L},
                               {"average_start", average_start}}),
-                 TestServices());
+                 kServices);
   BodySetup su = setup("sphere");
   su.reference_omega = omega;
   const FlightCondition f = flight(20.0);
@@ -263,13 +270,13 @@ TEST(VortexPanelsPlugin, CrossParameterMistakesPointAtTheKey) {
   try {
     VortexPanels b(make_params({{"geometry", std::string("prolate_spheroid")}, {"length", 1.0},
                                 {"diameter", 2.0}}),
-                   TestServices());
+                   kServices);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("case.yaml:3:5: error: bodies.test.diameter"),
               std::string::npos) << e.what();
   }
-  EXPECT_THROW(VortexPanels(make_params({{"naca", std::string("2412x")}}), TestServices()),
+  EXPECT_THROW(VortexPanels(make_params({{"naca", std::string("2412x")}}), kServices),
                ConfigError);
 }
 

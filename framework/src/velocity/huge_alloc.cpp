@@ -2,6 +2,7 @@
 #include "velocity/huge_alloc.hpp"
 
 #include <cstdlib>
+#include <limits>
 #include <mutex>
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -33,16 +34,20 @@ Cache& cache() {
   return c;
 }
 
-// Sizes are rounded to 2 MiB from 1 MiB up, else to 64 KiB, so that cached blocks match requests.
-std::size_t rounded(std::size_t bytes) {
-  const std::size_t unit = bytes >= (std::size_t(1) << 20) ? kHuge : (std::size_t(64) << 10);
-  return (bytes + unit - 1) / unit * unit;
-}
+std::size_t rounded(std::size_t bytes) { return block_shape(bytes).bytes; }
 
 }  // namespace
 
+BlockShape block_shape(std::size_t bytes) {
+  const bool huge = bytes >= (std::size_t(1) << 20);
+  const std::size_t unit = huge ? kHuge : (std::size_t(64) << 10);
+  if (bytes > std::numeric_limits<std::size_t>::max() - unit) throw std::bad_alloc();
+  return {(bytes + unit - 1) / unit * unit, huge ? kHuge : std::size_t(64)};
+}
+
 void* large_block_allocate(std::size_t bytes) {
-  const std::size_t size = rounded(bytes);
+  const BlockShape shape = block_shape(bytes);
+  const std::size_t size = shape.bytes;
   {
     Cache& c = cache();
     const std::lock_guard<std::mutex> lock(c.mutex);
@@ -58,11 +63,10 @@ void* large_block_allocate(std::size_t bytes) {
       return p;
     }
   }
-  const bool huge = size >= (std::size_t(1) << 20);
-  void* p = std::aligned_alloc(huge ? kHuge : 64, size);
+  void* p = std::aligned_alloc(shape.alignment, size);
   if (p == nullptr) throw std::bad_alloc();
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (huge) madvise(p, size, MADV_HUGEPAGE);
+  if (shape.alignment == kHuge) madvise(p, size, MADV_HUGEPAGE);
 #endif
   return p;
 }

@@ -15,6 +15,8 @@
 // a 140 ms build + evaluation at N = 1e5: 35 MB of memset on one thread). resize(n, v), assign and
 // the fill constructor still write their value.
 #pragma once
+#include <rotorlab/export.hpp>
+
 #include <cstddef>
 #include <new>
 #include <type_traits>
@@ -23,9 +25,17 @@
 
 namespace rotorlab::velocity {
 
+/// Size and alignment of the block that serves a request of `bytes` (at least 64 KiB): from 1 MiB
+/// up, a multiple of 2 MiB aligned to 2 MiB; below, a multiple of 64 KiB aligned to 64 bytes. The
+/// size is always a multiple of the alignment, as aligned_alloc requires. Throws std::bad_alloc
+/// when the rounded size does not fit size_t.
+struct BlockShape {
+  std::size_t bytes, alignment;
+};
+ROTORLAB_API BlockShape block_shape(std::size_t bytes);
 /// Large-block allocation with huge pages and the reuse cache (thread-safe).
-void* large_block_allocate(std::size_t bytes);
-void large_block_free(void* p, std::size_t bytes) noexcept;
+ROTORLAB_API void* large_block_allocate(std::size_t bytes);
+ROTORLAB_API void large_block_free(void* p, std::size_t bytes) noexcept;
 
 template <class T>
 struct HugePageAllocator {

@@ -15,6 +15,7 @@ list(APPEND ROTORLAB_KERNEL_TESTS
   src/velocity/biot_savart_test.cpp
   src/velocity/expansion_test.cpp
   src/velocity/fast_summation_test.cpp
+  src/velocity/huge_alloc_test.cpp
 )
 # The numerical core is compute-bound: optimised whatever the build type, and sqrt without errno so
 # that the P2P loops vectorise (the code never takes the root of a negative number).
