@@ -5,6 +5,7 @@ set(ROTORLAB_KERNEL_SOURCES
   src/config/params.cpp
   src/config/diagnostics.cpp
   src/config/case_config.cpp
+  src/config/text_file.cpp
   src/plugin/plugin_host.cpp
   src/plugin/error.cpp
   src/airfoil/airfoil_table.cpp
@@ -47,6 +48,7 @@ rotorlab_add_test(kernel_test SOURCES
   src/airfoil/airfoil_table_test.cpp
   src/airfoil/c81_test.cpp
   src/sim/rotor_geometry_test.cpp
+  src/output/json_writer_test.cpp
   ${ROTORLAB_KERNEL_TESTS}
   LIBS yaml-cpp::yaml-cpp)
 if(TARGET kernel_test)

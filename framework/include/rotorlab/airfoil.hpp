@@ -40,7 +40,8 @@ class ROTORLAB_API AirfoilTable {
   AirfoilTable() = default;
   AirfoilTable(std::string name, std::vector<Polar> polars, bool prandtl_glauert = true);
 
-  /// Reads a CSV or C81 table (chosen by content); throws ConfigError with file:line.
+  /// Reads a CSV or C81 table (chosen by content); throws ConfigError with file:line, also when
+  /// the path is not a regular file or is larger than 16 MiB.
   static AirfoilTable read(const std::string& path);
 
   /// Coefficients at angle of attack α [rad] (any value; wrapped to −π…π) and Mach number M.

@@ -1,5 +1,6 @@
 #include <rotorlab/airfoil.hpp>
 #include "airfoil/c81.hpp"
+#include "config/text_file.hpp"
 #include <rotorlab/conventions.hpp>
 #include <rotorlab/error.hpp>
 
@@ -176,9 +177,7 @@ AirfoilTable read_csv_airfoil(const std::string& path, std::istream& in) {
 }
 
 AirfoilTable AirfoilTable::read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    throw ConfigError(Diagnostic{SourceLocation{path, 0, 0}, "", "cannot read airfoil table '" + path + "'", ""});
+  std::istringstream in(read_text_file(path, kMaxAirfoilBytes, "airfoil table"));
   if (is_c81_file(path)) return read_c81_airfoil(path, in);  // airfoil/c81.cpp
   return read_csv_airfoil(path, in);
 }

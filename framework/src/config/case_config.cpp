@@ -240,7 +240,7 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
                     "r/R must increase from row to row");
         }
       }
-      if (p.has("airfoil") && std::filesystem::exists(p.get<std::string>("airfoil"))) {
+      if (p.has("airfoil") && std::filesystem::is_regular_file(p.get<std::string>("airfoil"))) {
         try {
           s.airfoil = services.airfoil(p.get<std::string>("airfoil"));
         } catch (const ConfigError& err) {
@@ -463,6 +463,8 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
   c.blade_map_revs = op.get_or<int>("blade_map_revs", 1);
   if (const ConfigNode* pl = root.find("plugins"); pl && !pl->is_seq())
     b.error(pl->loc, "plugins", "expected a list of plugin library files");
+  if (const ConfigNode* q = root.find("quick"); q && !q->is_map())
+    b.error(q->loc, "quick", "expected a block of path: value overrides", "e.g. quick: {time.revolutions: 2}");
 
   if (!b.diags.empty()) throw ConfigError(b.diags);
   return c;

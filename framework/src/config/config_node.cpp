@@ -1,6 +1,7 @@
 #include "config/config_node.hpp"
 
 #include <sstream>
+#include <unordered_map>
 
 namespace rotorlab {
 
@@ -70,12 +71,23 @@ const ConfigNode* ConfigNode::at_path(const std::string& path) const {
 
 void merge_into(ConfigNode& base, const ConfigNode& over) {
   if (base.is_map() && over.is_map()) {
+    // An index of base's keys keeps the merge linear in the number of keys.
+    std::unordered_map<std::string, std::size_t> index;
+    for (std::size_t i = 0; i < base.map.size(); ++i) index.emplace(base.map[i].key, i);
     for (const auto& e : over.map) {
-      ConfigNode* b = base.find(e.key);
-      if (b && b->is_map() && e.value.is_map())
-        merge_into(*b, e.value);
-      else
-        base.set(e.key, e.value, e.key_loc);
+      const auto it = index.find(e.key);
+      if (it == index.end()) {
+        index.emplace(e.key, base.map.size());
+        base.map.push_back(e);
+        continue;
+      }
+      ConfigNode::Entry& b = base.map[it->second];
+      if (b.value.is_map() && e.value.is_map()) {
+        merge_into(b.value, e.value);
+      } else {
+        b.value = e.value;
+        b.key_loc = e.key_loc;
+      }
     }
     return;
   }

@@ -1,10 +1,13 @@
 // Tests of YAML composition (extends, remove, --set) and schema validation messages.
 #include "config/case_config.hpp"
 #include "config/diagnostics.hpp"
+#include "config/text_file.hpp"
 #include "config/validate.hpp"
 #include "config/yaml_loader.hpp"
 
 #include <gtest/gtest.h>
+
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -160,4 +163,91 @@ TEST(Params, GetIntRefusesAValueOutsideInt) {
     EXPECT_EQ(e.diagnostics()[0].format(), "c.yaml:3:8: error: wake.cells: value 4294967298 is out of the range of int");
   }
   EXPECT_EQ(p.get<long>("cells"), 4294967298L);
+}
+
+// Issue 19: inputs that are not regular files, or too large, are refused before they are read
+// (a FIFO had blocked and /dev/zero had been read without end).
+TEST(TextFile, RefusesDevicesFifosAndFilesBeyondTheLimit) {
+  const fs::path d = scratch("text_file");
+  auto message = [](const std::string& path, std::size_t limit) {
+    try {
+      read_text_file(path, limit, "file");
+    } catch (const ConfigError& e) {
+      return e.diagnostics()[0].message;
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("/dev/zero", kMaxYamlBytes), "cannot read file '/dev/zero': not a regular file");
+  const std::string fifo = (d / "fifo.yaml").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(message(fifo, kMaxYamlBytes), "cannot read file '" + fifo + "': not a regular file");
+  EXPECT_EQ(message(d.string(), kMaxYamlBytes), "cannot read file '" + d.string() + "': a directory");
+  write(d / "big.yaml", std::string(101, 'x'));
+  EXPECT_EQ(message((d / "big.yaml").string(), 100),
+            "cannot read file '" + (d / "big.yaml").string() + "': larger than the limit of 100 bytes");
+  EXPECT_EQ(read_text_file((d / "big.yaml").string(), 101, "file"), std::string(101, 'x'));
+  EXPECT_EQ(message((d / "none.yaml").string(), 100),
+            "cannot read file '" + (d / "none.yaml").string() + "': No such file or directory");
+}
+
+// Issue 19: a recursive alias had overflowed the stack, an alias bomb had expanded to gigabytes, a
+// second document had been ignored.
+TEST(Yaml, AliasesAndDocumentsStayWithinTheLimits) {
+  auto message = [](const std::string& text) {
+    try {
+      parse_yaml(text, "c.yaml");
+    } catch (const ConfigError& e) {
+      return e.diagnostics()[0].format();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("description: &a [*a]\n"),
+            "c.yaml:1:14: error: YAML nesting deeper than 64 levels\n  hint: is an alias used inside the node it names?");
+  std::string bomb = "b0: &b0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i < 6; ++i) {
+    bomb += "b" + std::to_string(i) + ": &b" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) bomb += (k ? ", *b" : "*b") + std::to_string(i - 1);
+    bomb += "]\n";
+  }
+  EXPECT_NE(message(bomb).find("error: YAML document has more than 100000 nodes (aliases expanded)"), std::string::npos);
+  EXPECT_EQ(message("a: 1\n---\nb: 2\n"),
+            "c.yaml:3:1: error: a second YAML document\n  hint: a case file holds one document: remove the '---' "
+            "line or split the file");
+  EXPECT_EQ(message("a: [[[[1]]]]\n"), "no error");
+  EXPECT_EQ(message("a: 1\nb: 2\na: 3\n"),
+            "c.yaml:3:1: error: a: duplicate key\n  hint: each key may appear once per block");
+}
+
+// Issue 19: a map of 99 990 keys (within the node limit) loads and merges in linear time (the
+// duplicate check and the merge had been quadratic: 52 s for 200 000 keys); order is kept.
+TEST(Yaml, LargeMapsLoadAndMergeInOrder) {
+  const fs::path d = scratch("large_map");
+  std::string text = "description:\n";
+  for (int i = 0; i < 99990; ++i) text += "  k" + std::to_string(i) + ": " + std::to_string(i) + "\n";
+  write(d / "base.yaml", text);
+  write(d / "child.yaml", "extends: base.yaml\ndescription:\n  k5: five\n  new: 1\n");
+  const ConfigNode n = load_case((d / "child.yaml").string());
+  const ConfigNode* m = n.find("description");
+  ASSERT_NE(m, nullptr);
+  ASSERT_EQ(m->map.size(), 99991u);
+  EXPECT_EQ(m->map[5].value.scalar, "five");
+  EXPECT_EQ(m->map[99989].key, "k99989");
+  EXPECT_EQ(m->map[99990].key, "new");
+}
+
+TEST(Yaml, ExtendsAndRemoveOfTheWrongTypeAreErrors) {
+  const fs::path d = scratch("wrong_type");
+  auto message = [&](const std::string& text) {
+    write(d / "c.yaml", text);
+    try {
+      load_case((d / "c.yaml").string());
+    } catch (const ConfigError& e) {
+      return e.diagnostics()[0].path + ": " + e.diagnostics()[0].message;
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("extends: {a: 1}\n"), "extends: expected a file name or a list of them");
+  EXPECT_EQ(message("extends: [[a.yaml]]\n"), "extends: expected a file name");
+  EXPECT_EQ(message("remove: {a: 1}\n"), "remove: expected a dotted path or a list of them");
+  EXPECT_EQ(message("remove: [[a]]\n"), "remove: expected a dotted path");
 }

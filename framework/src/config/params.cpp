@@ -234,8 +234,12 @@ Params validate_block(const ConfigNode& block, const ParamSchema& schema, const 
           if (fp.is_relative() && !n.loc.file.empty() && n.loc.file[0] != '<')
             fp = fs::path(n.loc.file).parent_path() / fp;
           v = fp.lexically_normal().string();
-          if (!fs::exists(fp)) c.error(n.loc, "file not found: '" + v + "'",
-                                       "paths are relative to the YAML file that names them");
+          std::error_code ec;
+          const fs::file_status st = fs::status(fp, ec);
+          if (!fs::exists(st))
+            c.error(n.loc, "file not found: '" + v + "'", "paths are relative to the YAML file that names them");
+          else if (!fs::is_regular_file(st))
+            c.error(n.loc, "not a regular file: '" + v + "'", "name a file, not a directory, FIFO or device");
         }
         p.set(e.key, v, n.loc);
         break;

@@ -1,10 +1,11 @@
 #include "config/yaml_loader.hpp"
 
+#include "config/text_file.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <unordered_set>
 
 namespace fs = std::filesystem;
 
@@ -21,34 +22,61 @@ SourceLocation loc_of(const YAML::Mark& m, const std::string& file) {
   return l;
 }
 
-ConfigNode convert(const YAML::Node& n, const std::string& file) {
-  ConfigNode c;
-  c.loc = loc_of(n.Mark(), file);
-  switch (n.Type()) {
-    case YAML::NodeType::Scalar:
-      c.kind = ConfigNode::Kind::Scalar;
-      c.scalar = n.Scalar();
-      break;
-    case YAML::NodeType::Sequence:
-      c.kind = ConfigNode::Kind::Sequence;
-      for (const auto& x : n) c.seq.push_back(convert(x, file));
-      break;
-    case YAML::NodeType::Map:
-      c.kind = ConfigNode::Kind::Map;
-      for (const auto& kv : n) {
-        std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
-        SourceLocation kl = loc_of(kv.first.Mark(), file);
-        if (c.find(key)) {
-          throw ConfigError(Diagnostic{kl, key, "duplicate key", "each key may appear once per block"});
+// Converts a yaml-cpp tree, expanding aliases, within the nesting and node-count limits (a
+// recursive alias nests without end; an alias bomb expands exponentially).
+struct Converter {
+  const std::string& file;
+  std::size_t nodes = 0;
+
+  ConfigNode convert(const YAML::Node& n, int depth) {
+    ConfigNode c;
+    c.loc = loc_of(n.Mark(), file);
+    if (depth > kMaxYamlDepth)
+      throw ConfigError(Diagnostic{c.loc, "", "YAML nesting deeper than " + std::to_string(kMaxYamlDepth) + " levels",
+                                   "is an alias used inside the node it names?"});
+    if (++nodes > kMaxYamlNodes)
+      throw ConfigError(Diagnostic{c.loc, "", "YAML document has more than " + std::to_string(kMaxYamlNodes) +
+                                                  " nodes (aliases expanded)", ""});
+    switch (n.Type()) {
+      case YAML::NodeType::Scalar:
+        c.kind = ConfigNode::Kind::Scalar;
+        c.scalar = n.Scalar();
+        break;
+      case YAML::NodeType::Sequence:
+        c.kind = ConfigNode::Kind::Sequence;
+        for (const auto& x : n) c.seq.push_back(convert(x, depth + 1));
+        break;
+      case YAML::NodeType::Map: {
+        c.kind = ConfigNode::Kind::Map;
+        std::unordered_set<std::string> keys;
+        for (const auto& kv : n) {
+          std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+          SourceLocation kl = loc_of(kv.first.Mark(), file);
+          if (!keys.insert(key).second)
+            throw ConfigError(Diagnostic{kl, key, "duplicate key", "each key may appear once per block"});
+          c.map.push_back(ConfigNode::Entry{key, kl, convert(kv.second, depth + 1)});
         }
-        c.map.push_back(ConfigNode::Entry{key, kl, convert(kv.second, file)});
+        break;
       }
-      break;
-    default:
-      c.kind = ConfigNode::Kind::Null;
-      break;
+      default:
+        c.kind = ConfigNode::Kind::Null;
+        break;
+    }
+    return c;
   }
-  return c;
+};
+
+// `key` of a case file holds a file name or path (a scalar) or a list of them.
+std::vector<const ConfigNode*> scalar_or_list(const ConfigNode::Entry& e, const std::string& what) {
+  std::vector<const ConfigNode*> items;
+  if (e.value.is_scalar()) items.push_back(&e.value);
+  else if (e.value.is_seq())
+    for (const auto& x : e.value.seq) items.push_back(&x);
+  else
+    throw ConfigError(Diagnostic{e.value.loc, e.key, "expected " + what + " or a list of them", ""});
+  for (const ConfigNode* x : items)
+    if (!x->is_scalar()) throw ConfigError(Diagnostic{x->loc, e.key, "expected " + what, ""});
+  return items;
 }
 
 ConfigNode load_recursive(const std::string& path, std::vector<std::string>& stack,
@@ -82,14 +110,7 @@ ConfigNode load_recursive(const std::string& path, std::vector<std::string>& sta
   result.kind = ConfigNode::Kind::Map;
   result.loc = doc.loc;
   if (const ConfigNode::Entry* ext = doc.entry("extends")) {
-    std::vector<const ConfigNode*> bases;
-    if (ext->value.is_scalar())
-      bases.push_back(&ext->value);
-    else if (ext->value.is_seq())
-      for (const auto& b : ext->value.seq) bases.push_back(&b);
-    for (const ConfigNode* b : bases) {
-      if (!b->is_scalar())
-        throw ConfigError(Diagnostic{b->loc, "extends", "expected a file name", ""});
+    for (const ConfigNode* b : scalar_or_list(*ext, "a file name")) {
       fs::path p = fs::path(b->scalar);
       if (p.is_relative()) p = fs::path(path).parent_path() / p;
       merge_into(result, load_recursive(p.string(), stack, b->loc));
@@ -99,10 +120,7 @@ ConfigNode load_recursive(const std::string& path, std::vector<std::string>& sta
   // inherited block and write its own (e.g. a quick: block whose keys do not apply to it).
   if (const ConfigNode::Entry* rem = doc.entry("remove")) {
     std::vector<Diagnostic> diags;
-    std::vector<const ConfigNode*> items;
-    if (rem->value.is_scalar()) items.push_back(&rem->value);
-    for (const auto& x : rem->value.seq) items.push_back(&x);
-    for (const ConfigNode* it : items) {
+    for (const ConfigNode* it : scalar_or_list(*rem, "a dotted path")) {
       std::vector<std::string> parts = split_path(it->scalar);
       ConfigNode* parent = &result;
       for (std::size_t i = 0; parent && i + 1 < parts.size(); ++i) parent = parent->find(parts[i]);
@@ -123,21 +141,26 @@ ConfigNode load_recursive(const std::string& path, std::vector<std::string>& sta
 }  // namespace
 
 ConfigNode parse_yaml(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> docs;
   try {
-    return convert(YAML::Load(text), file);
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(Diagnostic{loc_of(e.mark, file), "", "YAML syntax error: " + e.msg, ""});
   }
+  if (docs.size() > 1)
+    throw ConfigError(Diagnostic{loc_of(docs[1].Mark(), file), "", "a second YAML document",
+                                 "a case file holds one document: remove the '---' line or split the file"});
+  if (docs.empty()) {
+    ConfigNode empty;
+    empty.loc.file = file;
+    return empty;
+  }
+  Converter c{file};
+  return c.convert(docs[0], 0);
 }
 
 ConfigNode read_yaml_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in || fs::is_directory(path))
-    throw ConfigError(Diagnostic{SourceLocation{path, 0, 0}, "", "cannot read file '" + path + "'",
-                                 "check the path (relative paths are relative to the including file)"});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_yaml(ss.str(), path);
+  return parse_yaml(read_text_file(path, kMaxYamlBytes, "file"), path);
 }
 
 ConfigNode load_case(const std::string& path) {

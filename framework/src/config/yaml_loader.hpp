@@ -12,14 +12,22 @@
 #include <rotorlab/export.hpp>
 #include "config/config_node.hpp"
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace rotorlab {
 
-/// Parses YAML text; `file` is used for locations. Throws ConfigError on syntax errors.
+/// Limits of one YAML document (docs/configuration.md §Limits): nesting depth and node count,
+/// counted with aliases expanded. The file size is limited by kMaxYamlBytes (text_file.hpp).
+inline constexpr int kMaxYamlDepth = 64;
+inline constexpr std::size_t kMaxYamlNodes = 100000;
+
+/// Parses YAML text (one document); `file` is used for locations. Throws ConfigError on syntax
+/// errors, a second document, duplicate keys and the limits above.
 ROTORLAB_API ConfigNode parse_yaml(const std::string& text, const std::string& file);
-/// Reads one file (no composition). Throws ConfigError when unreadable or malformed.
+/// Reads one file (no composition). Throws ConfigError when it is not a regular file, is larger
+/// than kMaxYamlBytes, or is unreadable or malformed.
 ROTORLAB_API ConfigNode read_yaml_file(const std::string& path);
 /// Reads a case with its `extends` chain and `remove` lists applied.
 ROTORLAB_API ConfigNode load_case(const std::string& path);
