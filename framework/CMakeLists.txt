@@ -49,6 +49,7 @@ rotorlab_add_test(kernel_test SOURCES
   src/airfoil/c81_test.cpp
   src/sim/rotor_geometry_test.cpp
   src/output/json_writer_test.cpp
+  src/output/output_writer_test.cpp
   ${ROTORLAB_KERNEL_TESTS}
   LIBS yaml-cpp::yaml-cpp)
 if(TARGET kernel_test)

@@ -73,3 +73,10 @@ rotorlab_cli_test(cli_substeps_beyond_limit 2
   check ${ct} --set time.substeps=1000001)
 rotorlab_cli_test(cli_no_wake_step 2 "time.revolutions: revolutions × steps_per_rev = 0.036 rounds to no wake step"
   check ${ct} --set time.revolutions=0.001)
+
+# Issue 19: a write error on loads.csv (EFBIG under a 8 KiB file-size limit) fails the run, exit 1.
+add_test(NAME cli_loads_write_error_exits_1 COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.sh 1
+  "cannot write '${ROTORLAB_CLI_OUT}/efbig/loads.csv': File too large"
+  /bin/bash -c "ulimit -f 8 && trap '' XFSZ && exec \"$0\" \"$@\""
+  $<TARGET_FILE:rotorlab> run ${ct} -o ${ROTORLAB_CLI_OUT}/efbig --quiet)
+set_tests_properties(cli_loads_write_error_exits_1 PROPERTIES LABELS unit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

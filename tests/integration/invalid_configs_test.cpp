@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -110,4 +111,20 @@ TEST(Summary, InvalidUtf8InTheNameIsEscaped) {
   EXPECT_NE(s.find("\"name\": \"a\\ufffdb\""), std::string::npos) << s.substr(0, 200);
   EXPECT_EQ(s.find('\xff'), std::string::npos);
   fs::remove_all(r.dir);
+}
+
+// Issue 19: a loads.csv that is a link had been written through it (to /dev/full: exit 0, "ok").
+TEST(Outputs, ALinkedLoadsCsvIsReplacedNotWrittenThrough) {
+  const fs::path dir = fs::temp_directory_path() / ("rotorlab_linked_loads_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "target") << "keep";
+  fs::create_symlink(dir / "target", dir / "loads.csv");
+  const RunOutput r = run_rotorlab({"run", "configs/validation/caradonna_tung_hover.yaml", "-o", dir.string(),
+                                    "--quiet", "--set", "time.revolutions=1"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::is_symlink(dir / "loads.csv"));
+  EXPECT_EQ(read_file((dir / "target").string()), "keep");
+  EXPECT_EQ(read_file((dir / "loads.csv").string()).rfind("step,time,psi_main_deg", 0), 0u);
+  fs::remove_all(dir);
 }

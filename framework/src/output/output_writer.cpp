@@ -2,10 +2,15 @@
 
 #include "output/json_writer.hpp"
 
-#include <filesystem>
-#include <fstream>
+#include <fcntl.h>
 #include <omp.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 
 namespace fs = std::filesystem;
 
@@ -13,16 +18,27 @@ namespace rotorlab {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw Error("cannot write '" + tmp + "'");
-    out << content;
-    out.flush();
-    if (!out) throw Error("cannot write '" + tmp + "'");
+  auto fail = [&](const std::string& what, int err) {
+    ::unlink(tmp.c_str());  // no temporary left behind
+    throw Error(what + ": " + std::strerror(err));
+  };
+  // O_NOFOLLOW | O_EXCL: never write through a link planted at the temporary's name.
+  ::unlink(tmp.c_str());  // a leftover of an earlier process with this pid
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error("cannot write '" + path + "': " + std::strerror(errno));
+  for (std::size_t done = 0; done < content.size();) {
+    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w < 0) {
+      const int err = errno;
+      ::close(fd);
+      fail("cannot write '" + path + "'", err);
+    }
+    done += static_cast<std::size_t>(w);
   }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw Error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  if (::close(fd) != 0) fail("cannot write '" + path + "'", errno);
+  // rename replaces a link at `path` itself, never its target.
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename '" + tmp + "' to '" + path + "'", errno);
 }
 
 void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHost& host,

@@ -9,7 +9,9 @@
 
 namespace rotorlab {
 
-/// Writes `content` to `path` atomically (temporary file in the same directory, then rename).
+/// Writes `content` to `path` atomically (temporary file in the same directory, then rename; a
+/// link at `path` is replaced, not written through). Throws Error naming the file and the
+/// system's reason (errno) when a write, the close or the rename fails; the temporary is removed.
 ROTORLAB_API void write_file_atomic(const std::string& path, const std::string& content);
 
 /// summary.json: format_version, status ("ok" or "failed"), case, versions, mean coefficients

@@ -5,8 +5,10 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -218,6 +220,8 @@ struct Simulation::Impl {
     completed = n + 1;
   }
 
+  std::string loads_path() const { return (fs::path(opts.output_dir) / "loads.csv").string(); }
+
   void record(long n, const Step& st, std::ofstream& csv) {
     const double psi_main = scene.reference_omega > 0
                                 ? rad2deg(setups[static_cast<std::size_t>(cfg.reference_rotor)].phase +
@@ -234,6 +238,7 @@ struct Simulation::Impl {
     for (Eigen::Index k = 0; k < controls.values.size(); ++k) csv << "," << rad2deg(controls.values(k));
     csv << "\n";
     csv.flush();
+    if (!csv) throw Error("cannot write '" + loads_path() + "': " + std::strerror(errno));
     // averaging window: the last average_revs whole revolutions (or the last step without rotors)
     const long window = scene.reference_omega > 0 ? static_cast<long>(cfg.time.average_revs) * cfg.time.steps_per_rev : 1;
     if (n >= cfg.time.steps - window) {
@@ -308,8 +313,11 @@ const Scene& Simulation::scene() const { return impl_->scene; }
 RunResult Simulation::run() {
   Impl& s = *impl_;
   const auto t0 = std::chrono::steady_clock::now();
-  std::ofstream csv((fs::path(s.opts.output_dir) / "loads.csv").string());
-  if (!csv) throw Error("cannot write " + s.opts.output_dir + "/loads.csv");
+  // A link (or an old file) at loads.csv is removed, not written through; the file is new.
+  std::error_code ec;
+  fs::remove(s.loads_path(), ec);
+  std::ofstream csv(s.loads_path());
+  if (!csv) throw Error("cannot write '" + s.loads_path() + "': " + std::strerror(errno));
   csv << s.csv_header();
   const long N = s.cfg.time.steps;
   const bool tty = isatty(2);
@@ -338,6 +346,7 @@ RunResult Simulation::run() {
   }
   if (!s.opts.quiet && tty) std::fprintf(stderr, "\n");
   csv.close();
+  if (!csv) throw Error("cannot write '" + s.loads_path() + "': " + std::strerror(errno));
   s.write_maps();
   if (s.wake) {
     fs::create_directories(fs::path(s.opts.output_dir) / "wake");
