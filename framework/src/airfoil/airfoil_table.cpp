@@ -107,7 +107,7 @@ AirfoilTable read_csv_airfoil(const std::string& path, std::istream& in) {
   std::vector<std::string> header;
   std::map<double, AirfoilTable::Polar> polars;
   int ia = -1, il = -1, id = -1, im = -1, iM = -1;
-  int rows = 0;
+  int rows = 0, header_ln = 0;
   while (std::getline(in, line)) {
     ++ln;
     const auto first = line.find_first_not_of(" \t\r");
@@ -115,6 +115,7 @@ AirfoilTable read_csv_airfoil(const std::string& path, std::istream& in) {
     auto cols = split_csv(line);
     if (header.empty()) {
       header = cols;
+      header_ln = ln;
       for (std::size_t i = 0; i < cols.size(); ++i) {
         const std::string& h = cols[i];
         if (h == "alpha_deg") ia = static_cast<int>(i);
@@ -140,6 +141,8 @@ AirfoilTable read_csv_airfoil(const std::string& path, std::istream& in) {
         fail(ln, "'" + cols[i] + "' is not a number (column " + header[i] + ")");
       }
     }
+    if (v[static_cast<std::size_t>(id)] < 0.0)
+      fail(ln, "cd must not be negative, got " + cols[static_cast<std::size_t>(id)]);
     const double mach = iM >= 0 ? v[static_cast<std::size_t>(iM)] : 0.0;
     auto& p = polars[mach];
     p.mach = mach;
@@ -154,7 +157,8 @@ AirfoilTable read_csv_airfoil(const std::string& path, std::istream& in) {
     p.cm.push_back(im >= 0 ? v[static_cast<std::size_t>(im)] : 0.0);
     ++rows;
   }
-  if (header.empty() || rows == 0) fail(ln, "airfoil table has no data rows");
+  if (header.empty() || rows == 0)  // at the header, or at line 1 of a file without one
+    fail(header.empty() ? 1 : header_ln, "airfoil table has no data rows");
   std::vector<AirfoilTable::Polar> list;
   for (auto& [m, p] : polars) {
     if (p.alpha.size() < 2) fail(ln, "each Mach number needs at least two rows");

@@ -85,3 +85,22 @@ TEST(AirfoilTable, ShippedNaca0012IsSymmetricWithXfoilSlope) {
   // XFOIL at Re 3e6, M 0.3: 0.117/deg between 0 and 4 deg (shared/data/README.md §4.2), ±3 %
   EXPECT_NEAR((t.at(deg2rad(4), 0.3).cl - t.at(0.0, 0.3).cl) / 4.0, 0.117, 0.0035);
 }
+
+// Issue 19: a negative C_d had been accepted; "no data rows" had had no line.
+TEST(AirfoilTable, RejectsNegativeDragAndLocatesEmptyTables) {
+  auto error = [](const std::string& name, const std::string& text) {
+    try {
+      AirfoilTable::read(write_table(name, text));
+    } catch (const ConfigError& e) {
+      return std::to_string(e.diagnostics()[0].loc.line) + ": " + e.diagnostics()[0].message;
+    }
+    return std::string("no error");
+  };
+  const std::string rows = "-180,0,0.02\n-60,0,1\n0,0.1,0.01\n60,0,1\n150,0,1\n180,0,0.02\n";
+  EXPECT_EQ(error("rl_ok_cd.csv", "alpha_deg,cl,cd\n" + rows), "no error");
+  std::string negative = rows;
+  negative.replace(negative.find("0.1,0.01"), 8, "0.1,-0.01");
+  EXPECT_EQ(error("rl_neg_cd.csv", "alpha_deg,cl,cd\n" + negative), "4: cd must not be negative, got -0.01");
+  EXPECT_EQ(error("rl_empty.csv", ""), "1: airfoil table has no data rows");
+  EXPECT_EQ(error("rl_header_only.csv", "# c\nalpha_deg,cl,cd\n\n"), "2: airfoil table has no data rows");
+}

@@ -25,7 +25,7 @@ class Reader {
  public:
   Reader(const std::string& path, std::istream& in) : path_(path), in_(in) {}
   [[noreturn]] void fail(const std::string& msg, const std::string& hint = "") const {
-    throw ConfigError(Diagnostic{SourceLocation{path_, line_, 1}, "", msg, hint});
+    throw ConfigError(Diagnostic{SourceLocation{path_, std::max(line_, 1), 1}, "", msg, hint});  // line 1 if empty
   }
   bool next(std::string& s) {
     while (std::getline(in_, s)) {
@@ -93,6 +93,9 @@ class Reader {
     for (int i = 0; i < na; ++i) {
       double a = 0.0;
       t.v.push_back(list(nm, true, &a, name + " row " + std::to_string(i + 1) + " of " + std::to_string(na)));
+      if (name == "CD")
+        for (double x : t.v.back())
+          if (x < 0.0) fail("C81 CD: drag coefficient must not be negative, got " + std::to_string(x));
       if (!t.alpha.empty() && !(a > t.alpha.back())) fail("C81 " + name + ": angles must increase");
       t.alpha.push_back(a);
     }

@@ -186,4 +186,11 @@ TEST(C81, RejectsMalformedTablesWithLine) {
     }
     expect_error_at(s.str(), 19, "range");
   }
+  // Issue 19: a negative drag coefficient (second CD row, line 42) had been accepted
+  {
+    auto v = lines;
+    v[41].replace(7, 7, "-0.0100");
+    expect_error_at(join(v), 42, "negative CD");
+  }
+  expect_error_at("", 1, "empty");  // had had no line
 }
