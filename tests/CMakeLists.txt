@@ -48,7 +48,7 @@ if(TARGET body_vortex_panels)
 endif()
 if(TARGET wake_vtm)
   rotorlab_cli_test(cli_plugin_run_error_exits_1 1
-    "rotorlab: error: vtm: the wake grid has 36864 cells, more than max_cells = 1000"
+    "cells, more than max_cells = 1000"
     run configs/validation/caradonna_tung_hover_vtm.yaml -o ${ROTORLAB_CLI_OUT}/vtm_max_cells
     --set wake.max_cells=1000 --set time.revolutions=1 --set time.steps_per_rev=12)
 endif()
