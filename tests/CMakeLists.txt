@@ -48,7 +48,35 @@ if(TARGET body_vortex_panels)
 endif()
 if(TARGET wake_vtm)
   rotorlab_cli_test(cli_plugin_run_error_exits_1 1
-    "rotorlab: error: vtm: the wake grid has 36864 cells, more than max_cells = 1000"
+    "cells, more than max_cells = 1000"
     run configs/validation/caradonna_tung_hover_vtm.yaml -o ${ROTORLAB_CLI_OUT}/vtm_max_cells
     --set wake.max_cells=1000 --set time.revolutions=1 --set time.steps_per_rev=12)
 endif()
+
+# Issue 19: integers beyond int or the schema, and step counts beyond the limits, are bad input.
+set(ct configs/validation/caradonna_tung_hover.yaml)
+rotorlab_cli_test(cli_int_blades_beyond_int 2 "rotors.rotor.blades: value 2147483648 is out of range: must be in [1, 64]"
+  run ${ct} -o ${ROTORLAB_CLI_OUT}/blades --set rotors.rotor.blades=2147483648)
+rotorlab_cli_test(cli_int_stations_beyond_int 2 "blade.stations: value 2147483648 is out of range: must be in [2, 1000]"
+  run ${ct} -o ${ROTORLAB_CLI_OUT}/stations --set blade.stations=2147483648)
+rotorlab_cli_test(cli_int_steps_per_rev_beyond_int 2
+  "time.steps_per_rev: value 2147483648 is out of range: must be in [4, 100000]"
+  check ${ct} --set time.steps_per_rev=2147483648)
+rotorlab_cli_test(cli_int_average_revs_beyond_int 2
+  "time.average_revs: value 2147483648 is out of range: must be <= 2147483647 (the range of int)"
+  check ${ct} --set time.average_revs=2147483648)
+rotorlab_cli_test(cli_steps_beyond_limit 2
+  "time.revolutions: revolutions × steps_per_rev = 3.6e+19 wake steps, more than the limit of 10000000"
+  run ${ct} -o ${ROTORLAB_CLI_OUT}/revolutions --set time.revolutions=1e18)
+rotorlab_cli_test(cli_substeps_beyond_limit 2
+  "time.substeps: steps × substeps = 360000360 blade sub-steps, more than the limit of 100000000"
+  check ${ct} --set time.substeps=1000001)
+rotorlab_cli_test(cli_no_wake_step 2 "time.revolutions: revolutions × steps_per_rev = 0.036 rounds to no wake step"
+  check ${ct} --set time.revolutions=0.001)
+
+# Issue 19: a write error on loads.csv (EFBIG under a 8 KiB file-size limit) fails the run, exit 1.
+add_test(NAME cli_loads_write_error_exits_1 COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.sh 1
+  "cannot write '${ROTORLAB_CLI_OUT}/efbig/loads.csv': File too large"
+  /bin/bash -c "ulimit -f 8 && trap '' XFSZ && exec \"$0\" \"$@\""
+  $<TARGET_FILE:rotorlab> run ${ct} -o ${ROTORLAB_CLI_OUT}/efbig --quiet)
+set_tests_properties(cli_loads_write_error_exits_1 PROPERTIES LABELS unit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -5,8 +5,10 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -221,6 +223,8 @@ struct Simulation::Impl {
     completed = n + 1;
   }
 
+  std::string loads_path() const { return (fs::path(opts.output_dir) / "loads.csv").string(); }
+
   void record(long n, const Step& st, std::ofstream& csv) {
     const double psi_main = scene.reference_omega > 0
                                 ? rad2deg(setups[static_cast<std::size_t>(cfg.reference_rotor)].phase +
@@ -237,6 +241,7 @@ struct Simulation::Impl {
     for (Eigen::Index k = 0; k < controls.values.size(); ++k) csv << "," << rad2deg(controls.values(k));
     csv << "\n";
     csv.flush();
+    if (!csv) throw Error("cannot write '" + loads_path() + "': " + std::strerror(errno));
     // averaging window: the last average_revs whole revolutions (or the last step without rotors)
     const long window = scene.reference_omega > 0 ? static_cast<long>(cfg.time.average_revs) * cfg.time.steps_per_rev : 1;
     if (n >= cfg.time.steps - window) {
@@ -311,8 +316,11 @@ const Scene& Simulation::scene() const { return impl_->scene; }
 RunResult Simulation::run() {
   Impl& s = *impl_;
   const auto t0 = std::chrono::steady_clock::now();
-  std::ofstream csv((fs::path(s.opts.output_dir) / "loads.csv").string());
-  if (!csv) throw Error("cannot write " + s.opts.output_dir + "/loads.csv");
+  // A link (or an old file) at loads.csv is removed, not written through; the file is new.
+  std::error_code ec;
+  fs::remove(s.loads_path(), ec);
+  std::ofstream csv(s.loads_path());
+  if (!csv) throw Error("cannot write '" + s.loads_path() + "': " + std::strerror(errno));
   csv << s.csv_header();
   const long N = s.cfg.time.steps;
   const bool tty = isatty(2);
@@ -341,6 +349,7 @@ RunResult Simulation::run() {
   }
   if (!s.opts.quiet && tty) std::fprintf(stderr, "\n");
   csv.close();
+  if (!csv) throw Error("cannot write '" + s.loads_path() + "': " + std::strerror(errno));
   s.write_maps();
   if (s.wake) {
     fs::create_directories(fs::path(s.opts.output_dir) / "wake");
@@ -348,12 +357,11 @@ RunResult Simulation::run() {
   }
   if (!s.bodies.empty()) fs::create_directories(fs::path(s.opts.output_dir) / "body");
   for (const auto& b : s.bodies) b->write_output((fs::path(s.opts.output_dir) / "body").string());
+  if (s.n_avg == 0) throw Error("no step fell in the averaging window (time.average_revs): nothing to average");
   for (auto& c : s.sums) {
-    if (s.n_avg > 0) {
-      c.ct /= static_cast<double>(s.n_avg);
-      c.cp /= static_cast<double>(s.n_avg);
-      c.cf /= static_cast<double>(s.n_avg);
-    }
+    c.ct /= static_cast<double>(s.n_avg);
+    c.cp /= static_cast<double>(s.n_avg);
+    c.cf /= static_cast<double>(s.n_avg);
     res.components.push_back(c);
   }
   if (s.wake) s.wake->diagnostics(res.wake);
