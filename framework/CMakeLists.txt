@@ -31,7 +31,16 @@ target_compile_definitions(rotorlab_plugin_api INTERFACE BOOST_DLL_USE_STD_FS
 
 add_library(rotorlab_kernel SHARED ${ROTORLAB_KERNEL_SOURCES})
 add_library(rotorlab::kernel ALIAS rotorlab_kernel)
-target_compile_definitions(rotorlab_kernel PRIVATE ROTORLAB_BUILDING_KERNEL)
+# The source revision recorded in summary.json: git's commit at configure time, "+dirty" when the
+# work tree had changes then, "unknown" outside a git checkout.
+execute_process(COMMAND git describe --always --dirty=+dirty --abbrev=12
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE ROTORLAB_SOURCE_REVISION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _rev_rc)
+if(NOT _rev_rc EQUAL 0 OR ROTORLAB_SOURCE_REVISION STREQUAL "")
+  set(ROTORLAB_SOURCE_REVISION unknown)
+endif()
+target_compile_definitions(rotorlab_kernel PRIVATE ROTORLAB_BUILDING_KERNEL
+  ROTORLAB_SOURCE_REVISION="${ROTORLAB_SOURCE_REVISION}")
 target_include_directories(rotorlab_kernel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rotorlab_kernel PUBLIC rotorlab::plugin_api PRIVATE yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
 install(TARGETS rotorlab_kernel LIBRARY DESTINATION lib)

@@ -1,7 +1,7 @@
 # The reductionist study of the reference study (§1.4, chapter 4, tables A.1–A.3): the isolated
 # coaxial rotor, the rotor with propulsor and the full aircraft, each trimmed at μ = 0.15, then
 # compared. Run:  rotorlab study configs/abc/study.yaml -o out/abc --quick
-# Each case's own `quick:` block (coarser blades and panels) applies with --quick or CI=true.
+# Each case's own `quick:` block (coarser blades and panels) applies with --quick.
 #
 # Wake model: the prescribed rigid skewed-helix wake (plugin wake_prescribed), swapped in by the
 # `set:` lines of each variant (the cases themselves use uniform_inflow; study_uniform_inflow.yaml

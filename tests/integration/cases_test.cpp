@@ -1,10 +1,13 @@
 // Whole cases run through the real plugin libraries: physics checks with stated tolerances.
 #include "integration/run_case.hpp"
 
+#include "app/cli.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 namespace {
@@ -88,4 +91,34 @@ TEST(Divergence, StopsWithAClearMessageAndKeepsWhatWasWritten) {
   const std::string sum = read_file(r.dir + "/summary.json");
   EXPECT_NE(sum.find("\"status\": \"failed\""), std::string::npos);
   EXPECT_EQ(sum.find("\"status\": \"ok\""), std::string::npos);
+}
+
+// The environment never changes a result: CI=true does not apply a case's quick: block, only
+// --quick does, and summary.json says which it was and the command line. Caradonna–Tung with the
+// prescribed wake (quick: 5 revolutions instead of the case's): same number of averaged steps
+// with and without CI=true, and the quick run is recorded as quick.
+TEST(Provenance, OnlyQuickSelectsTheQuickResolution) {
+  const std::string pw = kSrc + "/configs/validation/caradonna_tung_hover_prescribed.yaml";
+  const auto dir = [](const char* tag) {
+    const auto d = std::filesystem::temp_directory_path() / ("rotorlab_it_prov_" + std::string(tag));
+    std::filesystem::remove_all(d);
+    return d.string();
+  };
+  const std::string plain = dir("plain"), ci = dir("ci"), quick = dir("quick");
+  const char* old = std::getenv("CI");
+  const std::string saved = old ? old : "";
+  unsetenv("CI");
+  ASSERT_EQ(rotorlab::cli_main({"run", pw, "-o", plain, "--quiet"}), 0);
+  setenv("CI", "true", 1);
+  ASSERT_EQ(rotorlab::cli_main({"run", pw, "-o", ci, "--quiet"}), 0);
+  ASSERT_EQ(rotorlab::cli_main({"run", pw, "-o", quick, "--quiet", "--quick"}), 0);
+  if (old) setenv("CI", saved.c_str(), 1); else unsetenv("CI");
+  EXPECT_EQ(summary_value(plain, "run", "quick"), 0.0);
+  EXPECT_EQ(summary_value(ci, "run", "quick"), 0.0);
+  EXPECT_EQ(summary_value(quick, "run", "quick"), 1.0);
+  EXPECT_EQ(summary_value(ci, "rotor", "CT"), summary_value(plain, "rotor", "CT"));
+  EXPECT_NE(summary_value(quick, "rotor", "CT"), summary_value(plain, "rotor", "CT"));
+  const std::string s = read_file(quick + "/summary.json");
+  EXPECT_NE(s.find("\"command\": \"rotorlab run " + pw + " -o " + quick + " --quiet --quick\""), std::string::npos) << s;
+  EXPECT_NE(s.find("\"source_revision\": \""), std::string::npos);
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,8 +22,14 @@ std::string read_file(const std::string& path) {
 
 RunOutput run_rotorlab(const std::vector<std::string>& args) {
   RunOutput r;
+  // The suite asks for the quick resolution explicitly under CI=true (rotorlab itself ignores CI).
+  std::vector<std::string> a = args;
+  const char* ci = std::getenv("CI");
+  if (ci && std::string(ci) == "true" && !a.empty() && (a[0] == "run" || a[0] == "study") &&
+      std::find(a.begin(), a.end(), "--quick") == a.end())
+    a.push_back("--quick");
   testing::internal::CaptureStderr();
-  r.exit_code = rotorlab::cli_main(args);
+  r.exit_code = rotorlab::cli_main(a);
   r.err = testing::internal::GetCapturedStderr();
   return r;
 }

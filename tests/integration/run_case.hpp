@@ -10,7 +10,7 @@ struct RunOutput {
   std::string dir;   ///< output directory
 };
 
-/// Runs `rotorlab <args>` (cli_main) capturing stderr.
+/// Runs `rotorlab <args>` (cli_main) capturing stderr; under CI=true a run or study gets --quick.
 RunOutput run_rotorlab(const std::vector<std::string>& args);
 /// Runs a case into a fresh directory with --quiet and extra --set overrides.
 RunOutput run_case(const std::string& file, const std::vector<std::string>& sets = {});

@@ -84,11 +84,6 @@ void print_config_error(const ConfigError& e) {
                e.diagnostics().size() == 1 ? "" : "s");
 }
 
-bool env_quick() {
-  const char* ci = std::getenv("CI");
-  return ci && std::string(ci) == "true";
-}
-
 // Parses run/check options. Returns "" or an error message.
 std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, CaseArgs& c, bool need_out) {
   for (; i < a.size(); ++i) {
@@ -123,7 +118,7 @@ std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, Ca
 /// Loads a case (extends, quick overrides, --set), loads its plugins and validates it.
 CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& services) {
   ConfigNode root = load_case(a.file);
-  if (a.quick || env_quick()) {
+  if (a.quick) {
     if (const ConfigNode* q = root.find("quick"); q && q->is_map()) {
       std::vector<std::string> sets;
       for (const auto& e : q->map) sets.push_back(e.key + "=" + e.value.to_yaml());
@@ -155,7 +150,7 @@ int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& h
   if (!err.empty()) return usage_error(err);
   host.load_default_paths();
   for (const auto& w : host.warnings()) std::fprintf(stderr, "[rotorlab] warning: %s\n", w.c_str());
-  KernelServices services(check_only ? "" : a.out, a.quiet, a.quick || env_quick());
+  KernelServices services(check_only ? "" : a.out, a.quiet, a.quick);
   CaseConfig cfg;
   try {
     cfg = prepare_case(a, host, services);
@@ -183,15 +178,19 @@ int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& h
   fs::remove(fs::path(a.out) / "summary.json", ec);  // never leave an old result behind
   write_file_atomic((fs::path(a.out) / "config.yaml").string(),
                     "# composed case " + a.file + " (extends and --set applied)\n" + cfg.root.to_yaml());
+  RunProvenance prov;
+  prov.quick = a.quick;
+  prov.command = "rotorlab";
+  for (const auto& s : args) prov.command += " " + s;
   RunResult result;
   try {
     result = sim.run();
   } catch (const std::exception& e) {
     result.steps = sim.completed_steps();
-    write_summary(a.out, cfg, host, result, "failed", e.what());
+    write_summary(a.out, cfg, host, result, "failed", e.what(), prov);
     throw;  // reported by cli_main (exit 1)
   }
-  write_summary(a.out, cfg, host, result, "ok", "");
+  write_summary(a.out, cfg, host, result, "ok", "", prov);
   if (!a.quiet) {
     for (const auto& c : result.components)
       if (c.kind == "rotor")
@@ -225,7 +224,7 @@ int cmd_bench_case(const std::vector<std::string>& args, PluginHost& host) {
   if (!err.empty()) return usage_error(err);
   host.load_default_paths();
   const std::string dir = (fs::temp_directory_path() / ("rotorlab_bench_" + std::to_string(::getpid()))).string();
-  KernelServices services(dir, true, a.quick || env_quick());
+  KernelServices services(dir, true, a.quick);
   CaseConfig cfg = prepare_case(a, host, services);
   fs::create_directories(dir);
   std::vector<double> times;

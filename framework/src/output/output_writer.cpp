@@ -42,7 +42,8 @@ void write_file_atomic(const std::string& path, const std::string& content) {
 }
 
 void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHost& host,
-                   const RunResult& r, const std::string& status, const std::string& error) {
+                   const RunResult& r, const std::string& status, const std::string& error,
+                   const RunProvenance& run) {
   static const char* names[6] = {"CFx", "CFy", "CFz", "CMx", "CMy", "CMz"};
   JsonWriter j;
   j.begin_object();
@@ -54,6 +55,11 @@ void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHo
   j.value("config", "config.yaml");
   j.value("rotorlab_version", ROTORLAB_VERSION_STRING);
   j.value("plugin_abi", kPluginAbiVersion);
+  j.value("source_revision", ROTORLAB_SOURCE_REVISION);
+  j.begin_object("run");
+  j.value("quick", run.quick);
+  j.value("command", run.command);
+  j.end_object();
   j.begin_object("plugins");
   auto plug = [&](const std::string& key, const PluginBlock& b) {
     if (!b.entry) return;

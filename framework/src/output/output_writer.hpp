@@ -14,10 +14,17 @@ namespace rotorlab {
 /// system's reason (errno) when a write, the close or the rename fails; the temporary is removed.
 ROTORLAB_API void write_file_atomic(const std::string& path, const std::string& content);
 
-/// summary.json: format_version, status ("ok" or "failed"), case, versions, mean coefficients
-/// per component and for the vehicle, controls, trim status, wall time.
+/// How a run was started, recorded in summary.json under "run".
+struct RunProvenance {
+  bool quick = false;       ///< the case's quick: block was applied (--quick)
+  std::string command;      ///< the command line
+};
+
+/// summary.json: format_version, status ("ok" or "failed"), case, versions (with the source
+/// revision the kernel was configured from), how it was run, mean coefficients per component and
+/// for the vehicle, controls, trim status, wake diagnostics, wall time.
 ROTORLAB_API void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHost& host,
                                 const RunResult& result, const std::string& status,
-                                const std::string& error);
+                                const std::string& error, const RunProvenance& run = {});
 
 }  // namespace rotorlab

@@ -237,8 +237,6 @@ int study_main(const std::vector<std::string>& args) {
     std::fprintf(stderr, "rotorlab: error: %s\n%s", file.empty() ? "missing STUDY file" : "missing -o DIR", kStudyUsage);
     return 2;
   }
-  const char* ci = std::getenv("CI");
-  quick = quick || (ci && std::string(ci) == "true");
   Study s = read_study(file);  // ConfigError → exit 2 in cli_main
   if (!only.empty() && std::none_of(s.variants.begin(), s.variants.end(), [&](const Variant& v) { return v.name == only; })) {
     std::vector<std::string> n;
