@@ -3,12 +3,17 @@
 
 #include <rotorlab/error.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
 
 using namespace rotorlab;
+
+namespace {
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+}  // namespace
 
 ParamSchema VorticityTransportWake::schema() {
   ParamSchema s("Vorticity Transport Model wake: cell vorticity on a sparse Cartesian grid, "
@@ -197,11 +202,13 @@ void VorticityTransportWake::transfer() {
 }
 
 Vec3 VorticityTransportWake::adapt_all() {
+  const double t0 = now();
   double g = 0.0;
   for (Level& lv : levels_) g = std::max(g, lv.grid->update_max());
   Vec3 del = Vec3::Zero();
   for (Level& lv : levels_) del += lv.grid->adapt(eps_on_, eps_off_, centre_, max_distance_, g);
   invalidate();
+  time_adapt_ += now() - t0;
   return del;
 }
 
@@ -276,7 +283,9 @@ void VorticityTransportWake::velocity_at_cells(const ExternalVelocity& external,
         xm.col(static_cast<Eigen::Index>(q)) = lv.grid->centre(blocks[static_cast<std::size_t>(todo[q]) / vtm::kB3],
                                                                 static_cast<int>(todo[q] % vtm::kB3));
       Points um = Points::Zero(3, xm.cols());
+      const double t0 = now();
       if (external) external(xm, um);
+      time_external_ += now() - t0;
       for (std::size_t q = 0; q < todo.size(); ++q) {
         ext_new.col(todo[q]) = um.col(static_cast<Eigen::Index>(q));
         valid[static_cast<std::size_t>(todo[q])] = 1;
@@ -298,8 +307,10 @@ void VorticityTransportWake::velocity_at_cells(const ExternalVelocity& external,
       u.col(o) = levels_[l].ext.col(k);
     }
   }
+  const double t0 = now();
   ensure_source();
   if (fmm_ && x.cols() > 0) fmm_->evaluate(x, u);
+  time_own_ += now() - t0;
   for (std::size_t l = 0; l < levels_.size(); ++l) {
     if (!stepping[l]) continue;
     auto& blocks = levels_[l].grid->block_list();
@@ -396,6 +407,7 @@ void VorticityTransportWake::transport(double dt, const ExternalVelocity& extern
       const bool forward = L == 1 ? (k == 0 ? forward_all : (sweeps_++ % 2) == 0)
                                   : ((level_sweeps[l]++ + (forward_all ? 0 : 1)) % 2) == 0;
       const double sub = dt / levels_[l].subcycles;
+      const double t0 = now();
       for (int s = 0; s < 3; ++s) {
         const double c = levels_[l].grid->sweep(forward ? s : 2 - s, sub, limiter_);
         if (c > 1.0 + 1e-12) {
@@ -405,8 +417,11 @@ void VorticityTransportWake::transport(double dt, const ExternalVelocity& extern
           throw Error(os.str());
         }
       }
+      time_sweep_ += now() - t0;
     }
+    const double t1 = now();
     transfer();
+    time_adapt_ += now() - t1;
   }
 }
 
@@ -472,4 +487,9 @@ void VorticityTransportWake::diagnostics(WakeDiagnostics& out) const {
   out.emplace_back("deleted_far_m3_s", deleted_.norm());       // |Σ ω h³| deleted beyond max_distance or quiet
   out.emplace_back("removed_in_bodies_m3_s", clipped_abs_);    // Σ |ω| h³ removed inside bodies
   out.emplace_back("last_subcycles", static_cast<double>(last_subcycles_));
+  // Wall time of advance's parts over the run [s].
+  out.emplace_back("time_external_velocity_s", time_external_);  // blades and bodies at the cells
+  out.emplace_back("time_cell_velocity_s", time_own_);           // the cells' own FMM
+  out.emplace_back("time_sweeps_s", time_sweep_);
+  out.emplace_back("time_adapt_transfer_s", time_adapt_);
 }

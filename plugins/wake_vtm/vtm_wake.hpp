@@ -129,6 +129,7 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   double clipped_abs_ = 0.0;
   rotorlab::InteriorTest interior_;  // the scene's body interior test (empty without bodies)
   bool classified_ = false;          // cells carry classes (nested levels or bodies)
+  double time_external_ = 0, time_own_ = 0, time_sweep_ = 0, time_adapt_ = 0;  // [s]
   long sweeps_ = 0;
   int last_subcycles_ = 0;
 };

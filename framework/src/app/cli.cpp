@@ -228,21 +228,35 @@ int cmd_bench_case(const std::vector<std::string>& args, PluginHost& host) {
   CaseConfig cfg = prepare_case(a, host, services);
   fs::create_directories(dir);
   std::vector<double> times;
+  RunResult best_run;
   for (int k = 0; k < repeat; ++k) {
     Simulation sim(cfg, host, services, RunOptions{dir, true});
-    times.push_back(sim.run().wall_time);
+    RunResult r = sim.run();
+    if (times.empty() || r.wall_time < *std::min_element(times.begin(), times.end())) best_run = r;
+    times.push_back(r.wall_time);
   }
+  // Per reference revolution (or per run without rotors): the phases of the best run and the
+  // wake's diagnostics (for the VTM, cell counts per level and its own time split).
+  const double revs = cfg.time.revolutions > 0 ? cfg.time.revolutions : 1.0;
+  std::string phases, wake;
+  for (const auto& [name, v] : best_run.phases)
+    phases += (phases.empty() ? "" : ", ") + JsonWriter::escape(name) + ": " + std::to_string(v / revs);
+  for (const auto& [name, v] : best_run.wake)
+    wake += (wake.empty() ? "" : ", ") + JsonWriter::escape(name) + ": " + std::to_string(v);
   fs::remove_all(dir);
   std::sort(times.begin(), times.end());
   const double best = times.front(), median = times[times.size() / 2];
   if (json)
     std::printf("{\"case\": %s, \"steps\": %ld, \"repeat\": %d, \"threads\": %d, \"best_s\": %.6g, "
-                "\"median_s\": %.6g, \"steps_per_s\": %.6g}\n",
+                "\"median_s\": %.6g, \"steps_per_s\": %.6g, \"revolutions\": %.6g, "
+                "\"phase_s_per_revolution\": {%s}, \"wake\": {%s}}\n",
                 JsonWriter::escape(a.file).c_str(), cfg.time.steps, repeat, omp_get_max_threads(), best, median,
-                cfg.time.steps / best);
+                cfg.time.steps / best, revs, phases.c_str(), wake.c_str());
   else
-    std::printf("%s: %ld steps, best %.4g s, median %.4g s over %d runs (%.4g steps/s, %d threads)\n",
-                a.file.c_str(), cfg.time.steps, best, median, repeat, cfg.time.steps / best, omp_get_max_threads());
+    std::printf("%s: %ld steps, best %.4g s, median %.4g s over %d runs (%.4g steps/s, %d threads)\n"
+                "  per revolution [s]: %s\n%s%s%s",
+                a.file.c_str(), cfg.time.steps, best, median, repeat, cfg.time.steps / best, omp_get_max_threads(),
+                phases.c_str(), wake.empty() ? "" : "  wake: ", wake.c_str(), wake.empty() ? "" : "\n");
   return 0;
 }
 

@@ -119,6 +119,11 @@ void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHo
     for (const auto& [name, v] : r.wake) j.value(name, v);
     j.end_object();
   }
+  if (!r.phases.empty()) {
+    j.begin_object("phase_wall_time_s");
+    for (const auto& [name, v] : r.phases) j.value(name, v);
+    j.end_object();
+  }
   j.value("wall_time_s", r.wall_time);
   j.value("threads", static_cast<long>(omp_get_max_threads()));
   j.end_object();

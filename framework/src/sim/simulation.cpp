@@ -65,6 +65,10 @@ struct Simulation::Impl {
   std::vector<ComponentSummary> sums;
   long n_avg = 0;
   std::vector<std::vector<MapRow>> maps;
+  double t_blades = 0, t_bodies = 0, t_trim = 0, t_wake = 0, t_output = 0;  // phase wall times [s]
+  static double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
 
   Impl(const CaseConfig& c, PluginHost& h, const Services& s, RunOptions o)
       : cfg(c), host(h), services(s), opts(std::move(o)) {}
@@ -169,6 +173,7 @@ struct Simulation::Impl {
     const double dt = cfg.time.dt;
     Step st{n, (n + 1) * dt, dt};
     VortexElements released;
+    double t0 = now();
     const int m = cfg.time.substeps;
     for (int k = 1; k <= m; ++k) {
       SubStep ss{st, k, m, n * dt + k * dt / m, dt / m};
@@ -181,11 +186,15 @@ struct Simulation::Impl {
         surfaces[i]->release(released);
       }
     }
+    double t1 = now();
+    t_blades += t1 - t0;
     for (auto& b : bodies) {
       const Points& cp = b->control_points();
       b->solve(st, onset_at(cp, b.get()));
       b->release(released);
     }
+    t0 = now();
+    t_bodies += t0 - t1;
     // loads
     Coeff6 vehicle = Coeff6::Zero();
     for (std::size_t i = 0; i < surfaces.size(); ++i) {
@@ -218,8 +227,13 @@ struct Simulation::Impl {
     scene.step = n + 1;
     if (trim) trim->update(st, scene, controls);
     if (!controls.values.allFinite()) throw Error("trim law produced non-finite controls at step " + std::to_string(n + 1));
+    t1 = now();
+    t_trim += t1 - t0;
     if (wake) wake->advance(st, scene, released);
+    t0 = now();
+    t_wake += t0 - t1;
     record(n, st, csv);
+    t_output += now() - t0;
     completed = n + 1;
   }
 
@@ -365,6 +379,8 @@ RunResult Simulation::run() {
     res.components.push_back(c);
   }
   if (s.wake) s.wake->diagnostics(res.wake);
+  res.phases = {{"blades", s.t_blades}, {"bodies", s.t_bodies}, {"trim", s.t_trim},
+                {"wake", s.t_wake}, {"output", s.t_output}};
   res.controls = s.controls;
   if (s.trim) res.trim = s.trim->status();
   res.steps = N;

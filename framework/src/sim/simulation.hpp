@@ -46,6 +46,9 @@ struct RunResult {
   long steps = 0;
   double wall_time = 0.0;
   WakeDiagnostics wake;  ///< the wake model's end-of-run diagnostics
+  /// Wall time per phase of the time step [s]: blades (kinematics, onset, solve, release over the
+  /// sub-steps), bodies, trim (loads and the trim law), wake (WakeModel::advance), output.
+  std::vector<std::pair<std::string, double>> phases;
 };
 
 class ROTORLAB_API Simulation {
