@@ -224,30 +224,44 @@ void VorticityTransportWake::velocity_at_cells(const ExternalVelocity& external,
     Level& lv = levels_[l];
     auto& blocks = lv.grid->block_list();
     const std::size_t nb = blocks.size();
-    // Cells whose velocity can matter: a WAF face flux involves 4 cells along the sweep and the cell
-    // update 5, so u is needed only within 3 cells of vorticity. Blocks with vorticity need all their
-    // cells; an empty block needs the 3-cell slabs (edges, corners) next to neighbours with vorticity.
-    // Elsewhere u is set to 0, which changes nothing: every flux there is u · 0.
-    std::vector<char> has(nb, 0);
-    for (std::size_t b = 0; b < nb; ++b)
-      for (int c = 0; c < vtm::kB3 && !has[b]; ++c)
-        has[b] = blocks[b].vortical(c);
+    // Cells whose velocity can matter. A face flux is zero unless one of its two cells carries
+    // vorticity (WAF: ½a(q0 + q1) − ½ sgn(c) a A (q1 − q0) = 0 for q0 = q1 = 0; the tilting part is
+    // weighted by the cells' ω), and it uses the velocity of those two cells only. A sweep moves
+    // vorticity at most one cell, so over the X, Y, Z sweeps of a sub-cycle u is needed only on the
+    // vortical cells dilated by one cell in each direction (the 3×3×3 neighbourhood). Elsewhere u is
+    // set to 0, which changes no flux.
     std::vector<char> need(nb * vtm::kB3, 0);
+    constexpr int E = vtm::kB + 2;  // block with a one-cell halo
+    std::vector<char> halo(E * E * E);
     for (std::size_t b = 0; b < nb; ++b) {
-      char* nd = need.data() + b * vtm::kB3;
-      if (has[b]) {
-        std::fill(nd, nd + vtm::kB3, 1);
-        continue;
-      }
+      std::fill(halo.begin(), halo.end(), 0);
+      bool any = false;
       for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
-            if (!dx && !dy && !dz) continue;
             const int nbr = blocks[b].nb[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 1)];
-            if (nbr < 0 || !has[static_cast<std::size_t>(nbr)]) continue;
-            const auto in = [](int d, int i) { return d == 0 || (d < 0 ? i < 3 : i >= vtm::kB - 3); };
-            for (int c = 0; c < vtm::kB3; ++c)
-              if (in(dx, c % vtm::kB) && in(dy, (c / vtm::kB) % vtm::kB) && in(dz, c / (vtm::kB * vtm::kB))) nd[c] = 1;
+            if (nbr < 0) continue;
+            const vtm::Block& B = blocks[static_cast<std::size_t>(nbr)];
+            // The cells of this neighbour that fall in the halo: i in [lo, hi) of the neighbour.
+            const auto lo = [](int d) { return d < 0 ? vtm::kB - 1 : 0; };
+            const auto hi = [](int d) { return d > 0 ? 1 : vtm::kB; };
+            for (int k = lo(dz); k < hi(dz); ++k)
+              for (int j = lo(dy); j < hi(dy); ++j)
+                for (int i = lo(dx); i < hi(dx); ++i)
+                  if (B.vortical(i + vtm::kB * j + vtm::kB * vtm::kB * k)) {
+                    halo[(i + dx * vtm::kB + 1) + E * (j + dy * vtm::kB + 1) + E * E * (k + dz * vtm::kB + 1)] = 1;
+                    any = true;
+                  }
+          }
+      if (!any) continue;
+      char* nd = need.data() + b * vtm::kB3;
+      for (int k = 0; k < vtm::kB; ++k)
+        for (int j = 0; j < vtm::kB; ++j)
+          for (int i = 0; i < vtm::kB; ++i) {
+            bool v = false;
+            for (int c = 0; c < 27 && !v; ++c)
+              v = halo[(i + 1 + c % 3 - 1) + E * (j + 1 + (c / 3) % 3 - 1) + E * E * (k + 1 + c / 9 - 1)];
+            nd[i + vtm::kB * j + vtm::kB * vtm::kB * k] = v;
           }
     }
     // The external part (blades, bodies, freestream) is evaluated once per wake step, at the blades'
