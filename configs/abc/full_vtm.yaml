@@ -13,4 +13,4 @@ trim:
          [-20.84, -0.9035, 0.104, -0.01421, -1.52]]
 bodies:
   fuselage:
-    average_start: 4.5            # s: C'_p statistics over the last 6 of 32 revolutions
+    average_start: 3.13           # s: C'_p statistics from revolution 18 (the last 6 of 24, 14 of 32)
