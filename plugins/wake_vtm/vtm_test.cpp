@@ -201,7 +201,7 @@ double centroid_z(const vtm::Grid& g) {
 // step); no cell is deleted here (deletion 0, large max_distance).
 TEST(VtmWake, TransportConservesTotalVorticity) {
   test_support::NullServices ns;
-  VorticityTransportWake w(params({{"cell_size", 0.1}, {"deletion", 0.0}, {"activation", 0.0},
+  VorticityTransportWake w(params({{"cell_size", 0.1}, {"deletion", 0.0}, {"activation", 0.0}, {"flush", 0.0},
                                    {"max_distance_radii", 100.0}}), ns);
   Scene scene;
   scene.basis.radius = 1.0;
@@ -295,7 +295,7 @@ double unowned(const VorticityTransportWake& w) {
 TEST(VtmLevels, TransferAndTransportConserveTotalVorticityAcrossLevels) {
   test_support::NullServices ns;
   VorticityTransportWake w(params({{"cell_size", 0.05}, {"levels", 3L}, {"level_radius", 1.0},
-                                   {"deletion", 0.0}, {"activation", 0.0}, {"max_distance_radii", 100.0}}), ns);
+                                   {"deletion", 0.0}, {"activation", 0.0}, {"flush", 0.0}, {"max_distance_radii", 100.0}}), ns);
   RotorSetup su;
   w.initialize(one_rotor_scene(su, Vec3::Zero(), 0.3));
   ASSERT_EQ(w.levels(), 3);
@@ -339,7 +339,7 @@ TEST(VtmLevels, TransferAndTransportConserveTotalVorticityAcrossLevels) {
 // initial total to 1e-12.
 TEST(VtmWake, NoVorticityInsideABody) {
   test_support::NullServices ns;
-  VorticityTransportWake w(params({{"cell_size", 0.05}, {"deletion", 0.0}, {"activation", 0.0},
+  VorticityTransportWake w(params({{"cell_size", 0.05}, {"deletion", 0.0}, {"activation", 0.0}, {"flush", 0.0},
                                    {"max_distance_radii", 100.0}}), ns);
   const double rb = 0.3;
   Scene scene;

@@ -126,7 +126,7 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   mutable std::mutex fmm_mutex_;
   void ensure_source() const;
   rotorlab::Vec3 deleted_ = rotorlab::Vec3::Zero(), clipped_ = rotorlab::Vec3::Zero();
-  double clipped_abs_ = 0.0;
+  double clipped_abs_ = 0.0, flushed_abs_ = 0.0, flush_ = 1e-8;
   rotorlab::InteriorTest interior_;  // the scene's body interior test (empty without bodies)
   bool classified_ = false;          // cells carry classes (nested levels or bodies)
   double time_external_ = 0, time_own_ = 0, time_sweep_ = 0, time_adapt_ = 0;  // [s]
