@@ -240,7 +240,7 @@ void VorticityTransportWake::velocity_at_cells(const ExternalVelocity& external,
   // Targets of all stepping levels in one list, so that the cells' own velocity is one evaluation.
   Points x(3, 0), u(3, 0);
   std::vector<std::size_t> offset(levels_.size() + 1, 0);
-  std::vector<std::vector<Eigen::Index>> level_targets(levels_.size());
+  std::vector<std::vector<Eigen::Index>> level_targets(levels_.size()), level_todo(levels_.size());
   for (std::size_t l = 0; l < levels_.size(); ++l) {
     offset[l + 1] = offset[l];
     if (!stepping[l]) continue;
@@ -296,7 +296,8 @@ void VorticityTransportWake::velocity_at_cells(const ExternalVelocity& external,
     std::vector<std::uint64_t> keys(nb);
     Points ext_new = Points::Zero(3, static_cast<Eigen::Index>(nb * vtm::kB3));
     std::vector<char> valid(nb * vtm::kB3, 0);
-    std::vector<Eigen::Index> todo, &targets = level_targets[l];
+    std::vector<Eigen::Index>& todo = level_todo[l];
+    std::vector<Eigen::Index>& targets = level_targets[l];
     for (std::size_t b = 0; b < nb; ++b) {
       keys[b] = vtm::Grid::key(blocks[b]);
       const auto it = old.find(keys[b]);
@@ -314,24 +315,33 @@ void VorticityTransportWake::velocity_at_cells(const ExternalVelocity& external,
         if (!valid[k]) todo.push_back(static_cast<Eigen::Index>(k));
       }
     }
-    if (!todo.empty()) {
-      Points xm(3, static_cast<Eigen::Index>(todo.size()));
-      for (std::size_t q = 0; q < todo.size(); ++q)
-        xm.col(static_cast<Eigen::Index>(q)) = lv.grid->centre(blocks[static_cast<std::size_t>(todo[q]) / vtm::kB3],
-                                                                static_cast<int>(todo[q] % vtm::kB3));
-      Points um = Points::Zero(3, xm.cols());
-      const double t0 = now();
-      if (external) external(xm, um);
-      time_external_ += now() - t0;
-      for (std::size_t q = 0; q < todo.size(); ++q) {
-        ext_new.col(todo[q]) = um.col(static_cast<Eigen::Index>(q));
-        valid[static_cast<std::size_t>(todo[q])] = 1;
-      }
-    }
     lv.ext.swap(ext_new);
     lv.ext_keys.swap(keys);
     lv.ext_valid.swap(valid);
     offset[l + 1] = offset[l] + targets.size();
+  }
+  // The external part at the cells that lack it, all levels in one evaluation (so that each
+  // surface's and body's fast summation builds one target tree).
+  std::size_t ntodo = 0;
+  for (const auto& t : level_todo) ntodo += t.size();
+  if (ntodo > 0) {
+    Points xm(3, static_cast<Eigen::Index>(ntodo));
+    Eigen::Index q = 0;
+    for (std::size_t l = 0; l < levels_.size(); ++l) {
+      const auto& blocks = levels_[l].grid->block_list();
+      for (const Eigen::Index k : level_todo[l])
+        xm.col(q++) = levels_[l].grid->centre(blocks[static_cast<std::size_t>(k) / vtm::kB3], static_cast<int>(k % vtm::kB3));
+    }
+    Points um = Points::Zero(3, xm.cols());
+    const double t0 = now();
+    if (external) external(xm, um);
+    time_external_ += now() - t0;
+    q = 0;
+    for (std::size_t l = 0; l < levels_.size(); ++l)
+      for (const Eigen::Index k : level_todo[l]) {
+        levels_[l].ext.col(k) = um.col(q++);
+        levels_[l].ext_valid[static_cast<std::size_t>(k)] = 1;
+      }
   }
   // Own induced velocity at the needed cells of every stepping level.
   x.resize(3, static_cast<Eigen::Index>(offset.back()));
