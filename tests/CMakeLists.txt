@@ -6,6 +6,11 @@ add_library(stale_abi_plugin MODULE fixtures/stale_abi_plugin.cpp)
 target_link_libraries(stale_abi_plugin PRIVATE rotorlab::kernel)
 target_compile_definitions(stale_abi_plugin PRIVATE ROTORLAB_PLUGIN_ABI_FOR_BUILD=999)
 set_target_properties(stale_abi_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/fixtures)
+# The same source built with Eigen's alignment off: its build fingerprint differs in "align".
+add_library(misaligned_plugin MODULE fixtures/stale_abi_plugin.cpp)
+target_link_libraries(misaligned_plugin PRIVATE rotorlab::kernel)
+target_compile_definitions(misaligned_plugin PRIVATE EIGEN_MAX_ALIGN_BYTES=0)
+set_target_properties(misaligned_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/fixtures)
 
 # A blade model that produces NaN loads (divergence handling), loaded through a case's plugins: list.
 add_library(diverging_blade_plugin MODULE fixtures/diverging_blade.cpp)
@@ -21,7 +26,7 @@ endforeach()
 
 rotorlab_add_test(plugin_loader_test SOURCES plugin_loader_test.cpp)
 target_include_directories(plugin_loader_test PRIVATE ${PROJECT_SOURCE_DIR}/framework/src)
-add_dependencies(plugin_loader_test stale_abi_plugin ${ROTORLAB_ALL_PLUGINS})
+add_dependencies(plugin_loader_test stale_abi_plugin misaligned_plugin ${ROTORLAB_ALL_PLUGINS})
 
 rotorlab_add_test(integration_test SOURCES integration/run_case.cpp integration/cases_test.cpp
   integration/invalid_configs_test.cpp LABELS integration)
@@ -49,7 +54,7 @@ endif()
 if(TARGET wake_vtm)
   rotorlab_cli_test(cli_plugin_run_error_exits_1 1
     "cells, more than max_cells = 1000"
-    run configs/validation/caradonna_tung_hover_vtm.yaml -o ${ROTORLAB_CLI_OUT}/vtm_max_cells
+    run configs/validation/caradonna_tung_hover_vtm.yaml -o ${ROTORLAB_CLI_OUT}/vtm_max_cells --force
     --set wake.max_cells=1000 --set time.revolutions=1 --set time.steps_per_rev=12)
 endif()
 
@@ -78,5 +83,20 @@ rotorlab_cli_test(cli_no_wake_step 2 "time.revolutions: revolutions × steps_per
 add_test(NAME cli_loads_write_error_exits_1 COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.sh 1
   "cannot write '${ROTORLAB_CLI_OUT}/efbig/loads.csv': File too large"
   /bin/bash -c "ulimit -f 8 && trap '' XFSZ && exec \"$0\" \"$@\""
-  $<TARGET_FILE:rotorlab> run ${ct} -o ${ROTORLAB_CLI_OUT}/efbig --quiet)
+  $<TARGET_FILE:rotorlab> run ${ct} -o ${ROTORLAB_CLI_OUT}/efbig --quiet --force)
 set_tests_properties(cli_loads_write_error_exits_1 PROPERTIES LABELS unit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Issue 19: a relative plugin path on the command line had been resolved against the current
+# directory; it is bad input (a plugin: entry in a file stays relative to that file).
+rotorlab_cli_test(cli_relative_plugin_on_command_line 2
+  "error: plugins: plugin library 'libx.so' given on the command line is a relative path"
+  check ${ct} --set plugins=[libx.so])
+rotorlab_cli_test(cli_quick_plugin_path 2
+  "cannot load plugin library '${PROJECT_SOURCE_DIR}/tests/fixtures/cli/libnone.so': No such file or directory"
+  check tests/fixtures/cli/quick_plugin.yaml --quick)
+
+# Issue 19: a non-empty output directory had been reused silently; without --force it is refused
+# before anything is written (tests/fixtures/cli holds the fixture files).
+rotorlab_cli_test(cli_output_dir_not_empty 2
+  "rotorlab: error: output directory 'tests/fixtures/cli' is not empty (it holds 'malformed.obj', 'malformed.stl', 'malformed_obj.yaml', 'malformed_stl.yaml', ...)"
+  run ${ct} -o tests/fixtures/cli --quiet)

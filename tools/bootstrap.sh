@@ -40,10 +40,10 @@ case "$mode" in
   run)
     cd "$root"
     if "$build/bin/rotorlab" --help | grep -q "^  study" && [ -f configs/abc/study_vtm.yaml ]; then
-      "$build/bin/rotorlab" study configs/abc/study_vtm.yaml -o out/abc_vtm_study --quick
+      "$build/bin/rotorlab" study configs/abc/study_vtm.yaml -o out/abc_vtm_study --quick --force
       echo "[bootstrap] report: out/abc_vtm_study/report.md"
     else
-      "$build/bin/rotorlab" run configs/validation/caradonna_tung_hover.yaml -o out/caradonna_tung
+      "$build/bin/rotorlab" run configs/validation/caradonna_tung_hover.yaml -o out/caradonna_tung --force
       echo "[bootstrap] summary: out/caradonna_tung/summary.json"
     fi
     ;;

@@ -28,7 +28,7 @@ def read(path):
 
 
 def run_case(build, case, out, sets=()):
-    cmd = [os.path.join(build, "bin", "rotorlab"), "run", os.path.join(ROOT, case), "-o", out, "--quiet"]
+    cmd = [os.path.join(build, "bin", "rotorlab"), "run", os.path.join(ROOT, case), "-o", out, "--quiet", "--force"]
     for s in sets:
         cmd += ["--set", s]
     subprocess.run(cmd, check=True)

@@ -188,11 +188,16 @@ void WeissingerL::solve(const SubStep& s, PointsIn onset, BladeSolution& out) {
     services_->log(LogLevel::Warning, "weissinger_l: rotor '" + rotor_.name +
                                           "': section coupling not converged (residual " +
                                           std::to_string(st.residual) + ") at t = " +
-                                          std::to_string(s.time));
+                                          std::to_string(s.time) +
+                                          (warned_ == 5 ? "; further ones are counted in summary.json "
+                                                          "(blade_solves), not logged"
+                                                        : ""));
   stall_.commit(st.alpha, s.time);
 
   const int Nb = rotor_.blades, N = panels_;
   out.resize(Nb, N);
+  out.residual = st.residual;
+  out.tolerance = tolerance_;
   for (int j = 0; j < N; ++j) {
     out.r(j) = 0.5 * (r_[j] + r_[j + 1]);
     out.dr(j) = r_[j + 1] - r_[j];

@@ -162,7 +162,7 @@ TEST(WeissingerL, CaradonnaTungCaseThroughTheCommandLine) {
   const std::string out = std::string(ROTORLAB_BINARY_DIR) + "/test_out/weissinger_l_ct";
   const std::string cmd = bin + " run " + std::string(ROTORLAB_SOURCE_DIR) +
                           "/configs/validation/caradonna_tung_hover_weissinger_l.yaml -o " + out +
-                          " --quiet";
+                          " --quiet --force";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::ifstream in(out + "/summary.json");
   ASSERT_TRUE(in.good());

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -161,6 +163,17 @@ TEST(MeshIo, MalformedMeshesReportFileAndLine) {
     EXPECT_EQ(e.diagnostics()[0].loc.line, 4);
   }
   EXPECT_THROW(read_mesh(temp_file("x.ply", "ply\n")), ConfigError);
+  // beyond 64 MiB (a sparse file): refused before it is read
+  const std::string big = temp_file("big.stl", "solid x\n");
+  std::filesystem::resize_file(big, (std::uintmax_t(64) << 20) + 1);
+  try {
+    read_mesh(big);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("error: mesh file of 67108865 bytes is larger than the limit of 64 MiB"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // Issue 19: coordinates far beyond the tolerance (a huge radius, 1e300 over 1e-9) quantise to

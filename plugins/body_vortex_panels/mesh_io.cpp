@@ -2,12 +2,14 @@
 #include "mesh_io.hpp"
 
 #include <rotorlab/error.hpp>
+#include <rotorlab/output_file.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -190,6 +192,10 @@ PanelMesh read_obj(const std::string& path) {
 }
 
 PanelMesh read_mesh(const std::string& path) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxMeshFileBytes)
+    fail(path, 0, "mesh file of " + std::to_string(bytes) + " bytes is larger than the limit of 64 MiB");
   const std::string e = lower_ext(path);
   if (e == "stl") return read_stl(path);
   if (e == "obj") return read_obj(path);
@@ -198,10 +204,8 @@ PanelMesh read_mesh(const std::string& path) {
 
 void write_vtk(const std::string& path, const PanelMesh& m, const CellArrays& arrays,
                const std::string& title) {
-  const std::string tmp = path + ".tmp";
+  std::ostringstream f;
   {
-    std::ofstream f(tmp);
-    if (!f) throw Error("vortex_panels: cannot write " + tmp);
     f.precision(9);
     f << "# vtk DataFile Version 3.0\n" << title << "\nASCII\nDATASET POLYDATA\n";
     f << "POINTS " << m.vertices.size() << " double\n";
@@ -220,8 +224,7 @@ void write_vtk(const std::string& path, const PanelMesh& m, const CellArrays& ar
       for (Eigen::Index p = 0; p < values.size(); ++p) f << values(p) << '\n';
     }
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw Error("vortex_panels: cannot rename " + tmp + " to " + path);
+  write_file_atomic(path, f.str());
 }
 
 }  // namespace rotorlab::panels

@@ -13,13 +13,19 @@
 #pragma once
 #include "panel_mesh.hpp"
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace rotorlab::panels {
 
-/// Reads `path` (.stl or .obj, by extension; case-insensitive).
+/// Largest mesh file read_mesh accepts (a binary STL of 64 MiB holds 1.3 million triangles, far
+/// beyond what a dense panel solve can take; see vortex_panels' max_panels).
+inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t(64) << 20;
+
+/// Reads `path` (.stl or .obj, by extension; case-insensitive); ConfigError with file:line when it
+/// is malformed or larger than kMaxMeshFileBytes.
 PanelMesh read_mesh(const std::string& path);
 PanelMesh read_stl(const std::string& path);
 PanelMesh read_obj(const std::string& path);

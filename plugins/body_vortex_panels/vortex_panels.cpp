@@ -6,6 +6,7 @@
 
 #include <rotorlab/conventions.hpp>
 #include <rotorlab/error.hpp>
+#include <rotorlab/output_file.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -48,6 +49,10 @@ ParamSchema VortexPanels::schema() {
   s.optional<int>("panels_spanwise", 20, "naca_wing / tailplane: panels spanwise (per half)").min(1);
   s.optional_nodefault<PathParam>("mesh_file", "mesh: STL (ASCII/binary) or OBJ surface");
   s.optional<double>("mesh_scale", 1.0, "mesh: factor applied to the file's coordinates").positive();
+  s.optional<int>("max_panels", 6000,
+                  "Largest panel count accepted: the dense influence matrix and its LU need about "
+                  "40 N^2 bytes (1.4 GB at 6000)")
+      .min(1);
   s.optional<double>("kutta_edge_angle_deg", 0.0,
                      "mesh: edges with an included angle below this are Kutta trailing edges "
                      "(0 = none)", "deg").range(0.0, 90.0);
@@ -154,6 +159,14 @@ void VortexPanels::build_mesh(double reference_radius) {
       }
   body_x0_ = lo;
   body_length_ = hi - lo;
+  const int max_panels = p.get<int>("max_panels");
+  if (mesh_.size() > max_panels) {
+    char m[200];
+    std::snprintf(m, sizeof m,
+                  "%d panels are more than max_panels = %d (the dense panel solve would need about %.1f GB)",
+                  mesh_.size(), max_panels, 40.0 * double(mesh_.size()) * double(mesh_.size()) / 1e9);
+    p.fail(g == "mesh" ? "mesh_file" : "panels_axial", m);
+  }
 }
 
 void VortexPanels::initialize(const BodySetup& setup, const FlightCondition& flight) {
@@ -273,19 +286,15 @@ void VortexPanels::write_output(const std::string& dir) const {
   const auto& g = solver_->geometry();
   auto write_csv = [](const std::string& path, int digits, const std::string& header,
                       auto&& rows) {
-    const std::string tmp = path + ".tmp";
-    {
-      std::ofstream f(tmp);
-      if (!f) throw Error("vortex_panels: cannot write " + tmp);
-      f.precision(digits);
-      f << header << '\n';
-      rows(f);
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error("vortex_panels: cannot write " + path);
+    std::ostringstream f;
+    f.precision(digits);
+    f << header << '\n';
+    rows(f);
+    write_file_atomic(path, f.str());
   };
   write_csv(base + "_surface.csv", 9,
             "panel,surface,x,y,z,nx,ny,nz,area,gamma,cpm_mean,cpm_rms,cpm_last,cp_freestream",
-            [&](std::ofstream& f) {
+            [&](std::ostringstream& f) {
               for (int q = 0; q < mesh_.size(); ++q)
                 f << q << ',' << mesh_.component[q] << ',' << g.centroid(0, q) << ','
                   << g.centroid(1, q) << ',' << g.centroid(2, q) << ',' << g.normal(0, q) << ','
@@ -297,7 +306,7 @@ void VortexPanels::write_output(const std::string& dir) const {
   // round-off (the test checks 1e-9).
   auto x_over_l = [&](int q) { return (g.centroid(0, q) - body_x0_) / body_length_; };
   write_csv(base + "_centreline.csv", 12, "x_over_l,cpm_mean,cpm_rms,cp_freestream",
-            [&](std::ofstream& f) {
+            [&](std::ostringstream& f) {
               for (int q : centreline_ids_)
                 f << x_over_l(q) << ',' << mean(q) << ',' << rms(q) << ',' << cp(q) << '\n';
             });
@@ -324,7 +333,7 @@ void VortexPanels::write_output(const std::string& dir) const {
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   write_csv(base + "_centreline_history.csv", 12,
             std::string(azimuth ? "psi_main_deg" : "time") + ",x_over_l,cpm",
-            [&](std::ofstream& f) {
+            [&](std::ostringstream& f) {
               for (const auto& [key, h] : rows)
                 for (std::size_t k = 0; k < centreline_ids_.size(); ++k)
                   f << key << ',' << x_over_l(centreline_ids_[k]) << ','

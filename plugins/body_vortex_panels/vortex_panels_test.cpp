@@ -280,5 +280,19 @@ TEST(VortexPanelsPlugin, CrossParameterMistakesPointAtTheKey) {
                ConfigError);
 }
 
+// A panel count beyond max_panels is refused at the key (an 8000-triangle mesh had taken 2.6 GB).
+TEST(VortexPanelsPlugin, PanelCountBeyondTheLimitIsAnError) {
+  try {
+    VortexPanels b(make_params({{"panels_axial", 100}, {"panels_around", 61}}), kServices);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("error: bodies.test.panels_axial: 6100 panels are more than max_panels = "
+                                         "6000 (the dense panel solve would need about 1.5 GB)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(VortexPanels(make_params({{"panels_axial", 100}, {"panels_around", 60}}), kServices));
+}
+
 }  // namespace
 }  // namespace rotorlab

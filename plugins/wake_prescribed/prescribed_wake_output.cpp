@@ -4,6 +4,7 @@
 
 #include <rotorlab/conventions.hpp>
 #include <rotorlab/error.hpp>
+#include <rotorlab/output_file.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -13,19 +14,6 @@
 
 using namespace rotorlab;
 
-namespace {
-
-void write_text(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw Error("prescribed_wake: cannot write " + path);
-    f << text;
-  }
-  std::filesystem::rename(tmp, path);
-}
-
-}  // namespace
 
 void PrescribedWake::write_output(const std::string& dir, const Scene& scene) const {
   std::filesystem::create_directories(dir);
@@ -72,7 +60,7 @@ void PrescribedWake::write_output(const std::string& dir, const Scene& scene) co
         << "POINT_DATA " << np << "\nSCALARS gamma double 1\nLOOKUP_TABLE default\n" << gam.str()
         << "SCALARS core double 1\nLOOKUP_TABLE default\n" << core.str()
         << "SCALARS age_deg double 1\nLOOKUP_TABLE default\n" << age.str();
-    write_text((std::filesystem::path(dir) / (su.name + "_filaments.vtk")).string(), vtk.str());
+    write_file_atomic((std::filesystem::path(dir) / (su.name + "_filaments.vtk")).string(), vtk.str());
   }
-  write_text((std::filesystem::path(dir) / "tip_vortex_paths.csv").string(), csv.str());
+  write_file_atomic((std::filesystem::path(dir) / "tip_vortex_paths.csv").string(), csv.str());
 }

@@ -2,6 +2,7 @@
 #include "vtm_wake.hpp"
 
 #include <rotorlab/error.hpp>
+#include <rotorlab/output_file.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -506,7 +507,7 @@ void VorticityTransportWake::add_induced_velocity(PointsIn points, PointsOut out
 
 void VorticityTransportWake::write_output(const std::string& dir, const Scene&) const {
   // Cells with vorticity: x, y, z [m], omega [1/s], cell size h [m] (CSV, one row per cell).
-  std::ofstream f(dir + "/vtm_cells.csv");
+  std::ostringstream f;
   f << "# vtm wake cells with nonzero vorticity, h = " << levels_.front().grid->h() << " m (finest of "
     << levels_.size() << " level(s); column h per cell)\nx,y,z,wx,wy,wz,h\n";
   for (const Level& lv : levels_)
@@ -517,6 +518,7 @@ void VorticityTransportWake::write_output(const std::string& dir, const Scene&) 
           f << p.x() << "," << p.y() << "," << p.z() << "," << b.w[0][c] << "," << b.w[1][c] << ","
             << b.w[2][c] << "," << lv.grid->h() << "\n";
         }
+  write_file_atomic(dir + "/vtm_cells.csv", f.str());
 }
 
 void VorticityTransportWake::diagnostics(WakeDiagnostics& out) const {

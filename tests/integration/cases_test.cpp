@@ -97,6 +97,46 @@ TEST(Divergence, StopsWithAClearMessageAndKeepsWhatWasWritten) {
   EXPECT_EQ(sum.find("\"status\": \"ok\""), std::string::npos);
 }
 
+// A blade solution whose sectional values are not finite stops the run although its forces are
+// (a NaN inflow had given zero loads, "ok" and blade maps full of nan).
+TEST(Divergence, NonFiniteSectionsStopTheRunToo) {
+  const std::string lib = std::string(ROTORLAB_BINARY_DIR) + "/tests/fixtures/libdiverging_blade_plugin.so";
+  const RunOutput r = run_case(kCT, {"plugins=[" + lib + "]", "blade={type: diverging_blade, nan_in: alpha}"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("rotorlab: error: run diverged: rotor 'rotor' blade solution is not finite at step 3 "),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("blade 0, r/R = 0: inflow 0, alpha nan rad, cl 0, gamma 0 m^2/s"), std::string::npos) << r.err;
+  EXPECT_NE(read_file(r.dir + "/summary.json").find("\"status\": \"failed\""), std::string::npos);
+}
+
+// An output directory that holds anything is refused without --force (exit 2, nothing touched);
+// with --force an earlier run's outputs are replaced (a blade map of a rotor the new case lacks
+// is gone) and the user's own files stay.
+TEST(Outputs, ANonEmptyDirectoryNeedsForce) {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / "rotorlab_it_force";
+  fs::remove_all(d);
+  ASSERT_EQ(rotorlab::cli_main({"run", kCT, "-o", d.string(), "--quiet", "--set", "time.revolutions=2"}), 0);
+  std::ofstream(d / "blade" / "old_rotor.csv") << "stale\n";
+  std::ofstream(d / "notes.txt") << "mine\n";
+  const auto before = fs::last_write_time(d / "summary.json");
+  testing::internal::CaptureStderr();
+  const int refused = rotorlab::cli_main({"run", kCT, "-o", d.string(), "--quiet", "--set", "time.revolutions=2"});
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(refused, 2);
+  EXPECT_NE(err.find("rotorlab: error: output directory '" + d.string() +
+                     "' is not empty (it holds 'blade', 'config.yaml', 'loads.csv', 'notes.txt', ...); choose a new -o "
+                     "DIR, or pass --force to replace an earlier run's outputs there"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(fs::last_write_time(d / "summary.json"), before);
+  EXPECT_TRUE(fs::exists(d / "blade" / "old_rotor.csv"));
+  ASSERT_EQ(rotorlab::cli_main({"run", kCT, "-o", d.string(), "--quiet", "--force", "--set", "time.revolutions=2"}), 0);
+  EXPECT_FALSE(fs::exists(d / "blade" / "old_rotor.csv"));
+  EXPECT_TRUE(fs::exists(d / "blade" / "rotor.csv"));
+  EXPECT_EQ(read_file((d / "notes.txt").string()), "mine\n");
+}
+
 // The environment never changes a result: CI=true does not apply a case's quick: block, only
 // --quick does, and summary.json says which it was and the command line. Caradonna–Tung with the
 // prescribed wake (quick: 5 revolutions instead of the case's): same number of averaged steps

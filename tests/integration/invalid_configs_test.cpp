@@ -121,7 +121,7 @@ TEST(Outputs, ALinkedLoadsCsvIsReplacedNotWrittenThrough) {
   std::ofstream(dir / "target") << "keep";
   fs::create_symlink(dir / "target", dir / "loads.csv");
   const RunOutput r = run_rotorlab({"run", "configs/validation/caradonna_tung_hover.yaml", "-o", dir.string(),
-                                    "--quiet", "--set", "time.revolutions=1"});
+                                    "--quiet", "--force", "--set", "time.revolutions=1"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::is_symlink(dir / "loads.csv"));
   EXPECT_EQ(read_file((dir / "target").string()), "keep");

@@ -13,7 +13,9 @@
 //  * CSV: `#` comment lines, then a header naming columns alpha_deg, cl, cd and optionally cm and
 //    mach; one row per (mach, alpha). Rows of one Mach number must have increasing alpha.
 //  * C81 (CAMRAD/RCAS/DUST format) — see the C81 reader.
-// Malformed files raise ConfigError with file:line.
+// Malformed files raise ConfigError with file:line, and so do coefficients of magnitude above
+// kMaxSectionCoefficient (no section, flapped or stalled, reaches |C_l| = 10; a flat plate normal
+// to the flow has C_d ≈ 2), which would otherwise overflow the blade loads without a NaN.
 #pragma once
 #include <rotorlab/export.hpp>
 
@@ -21,6 +23,9 @@
 #include <vector>
 
 namespace rotorlab {
+
+/// Largest |C_l|, |C_d|, |C_m| a table may hold.
+inline constexpr double kMaxSectionCoefficient = 10.0;
 
 /// Section coefficients at one (α, M).
 struct AirfoilCoefficients {

@@ -9,11 +9,13 @@
 //     registrar.add<rotorlab::WakeModel, UniformInflow>("uniform_inflow");
 //   }
 //
-// The macro exports three Boost.DLL aliases: rotorlab_abi_version (int()),
+// The macro writes the plugin note (version.hpp: ABI version and build fingerprint in the ELF
+// section .rotorlab_plugin) and exports three Boost.DLL aliases: rotorlab_abi_version (int()),
 // rotorlab_build_fingerprint (const char*()) and rotorlab_register_v1 (void(Registrar&)), plus
-// rotorlab_plugin_info (const char*()) with the plugin's name and version. The kernel checks the
-// ABI integer, then the fingerprint, and only then calls the registration function: no C++ type
-// crosses the boundary before the handshake (gz-plugin's habit). Registration is explicit, never
+// rotorlab_plugin_info (const char*()) with the plugin's name and version. The kernel reads the
+// note from the file before loading it (no code of a stale or foreign-built library runs), checks
+// the exported ABI integer and fingerprint again after loading, and only then calls the
+// registration function: no C++ type crosses the boundary before the handshake (gz-plugin's habit). Registration is explicit, never
 // a static initializer, so it is deterministic and callable from unit tests
 // (`rotorlab_plugin_register(registrar)` is also declared for in-tree tests).
 //
@@ -87,6 +89,8 @@ class ROTORLAB_VISIBLE Registrar {
 
 #define ROTORLAB_PLUGIN(NAME, VERSION, REG)                                              \
   namespace rotorlab_plugin_entry {                                                      \
+  __attribute__((used, section(ROTORLAB_PLUGIN_NOTE_SECTION))) const ::rotorlab::PluginNote \
+      plugin_note = {"rotorlab plugin", ROTORLAB_PLUGIN_ABI_FOR_BUILD, ROTORLAB_BUILD_FINGERPRINT}; \
   int abi_version() { return ROTORLAB_PLUGIN_ABI_FOR_BUILD; }                            \
   const char* build_fingerprint() { return ROTORLAB_BUILD_FINGERPRINT; }                 \
   const char* plugin_info() { return NAME "\n" VERSION; }                                \

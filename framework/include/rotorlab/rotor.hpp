@@ -89,6 +89,10 @@ struct BladeSolution {
   Eigen::VectorXd cl, cd, cm;  ///< section coefficients used [-]
   Eigen::VectorXd gamma;   ///< bound circulation Γ = ½ U c C_l [m²/s]
   Eigen::VectorXd inflow;  ///< inflow ratio λ = −(u_onset·e3)/(ΩR) incl. induced [-]
+  /// An iterative solve's final residual and the tolerance it was to reach, in the model's own
+  /// measure (both 0 for a direct solve). The kernel counts solves with residual > tolerance and
+  /// gives the run a non-"ok" status when any falls in the averaging window.
+  double residual = 0.0, tolerance = 0.0;
   void resize(int nb, int ns) {
     blades = nb; stations = ns;
     const int n = nb * ns;

@@ -16,7 +16,7 @@
 namespace rotorlab {
 
 /// Version of the plugin ABI (the public headers). Checked before any C++ type crosses.
-inline constexpr int kPluginAbiVersion = 6;  // 6: WakeModel::takes_released; 5: TrimStatus::tolerance; 4: Body::mark_interior, Scene::body_interior; 3: Scene::external_velocity
+inline constexpr int kPluginAbiVersion = 7;  // 7: BladeSolution::residual, tolerance; 6: WakeModel::takes_released; 5: TrimStatus::tolerance; 4: Body::mark_interior, Scene::body_interior; 3: Scene::external_velocity
 
 #define ROTORLAB_STR2(x) #x
 #define ROTORLAB_STR(x) ROTORLAB_STR2(x)
@@ -25,5 +25,18 @@ inline constexpr int kPluginAbiVersion = 6;  // 6: WakeModel::takes_released; 5:
   "gcc " __VERSION__ "; c++ " ROTORLAB_STR(__cplusplus) "; cxx11abi " ROTORLAB_STR(  \
       _GLIBCXX_USE_CXX11_ABI) "; eigen " ROTORLAB_STR(EIGEN_WORLD_VERSION) "." ROTORLAB_STR( \
       EIGEN_MAJOR_VERSION) "." ROTORLAB_STR(EIGEN_MINOR_VERSION) "; align " ROTORLAB_STR(EIGEN_MAX_ALIGN_BYTES)
+
+/// The plugin note: a plugin library's ABI version and build fingerprint in its own ELF section
+/// (kPluginNoteSection), written by ROTORLAB_PLUGIN. The kernel reads it from the file before the
+/// library is loaded, so a stale or differently built plugin is refused before any of its code
+/// (static constructors included) runs.
+struct PluginNote {
+  char magic[16];         ///< "rotorlab plugin" (NUL-terminated)
+  int abi;                ///< kPluginAbiVersion the plugin was built for
+  char fingerprint[236];  ///< ROTORLAB_BUILD_FINGERPRINT (NUL-terminated)
+};
+static_assert(sizeof(PluginNote) == 256, "the plugin note is 256 bytes");
+#define ROTORLAB_PLUGIN_NOTE_SECTION ".rotorlab_plugin"
+inline constexpr char kPluginNoteMagic[] = "rotorlab plugin";
 
 }  // namespace rotorlab

@@ -143,6 +143,10 @@ AirfoilTable read_csv_airfoil(const std::string& path, std::istream& in) {
     }
     if (v[static_cast<std::size_t>(id)] < 0.0)
       fail(ln, "cd must not be negative, got " + cols[static_cast<std::size_t>(id)]);
+    for (int ic : {il, id, im})
+      if (ic >= 0 && !(std::abs(v[static_cast<std::size_t>(ic)]) <= kMaxSectionCoefficient))
+        fail(ln, header[static_cast<std::size_t>(ic)] + " = " + cols[static_cast<std::size_t>(ic)] +
+                     " lies outside [-10, 10], beyond any section coefficient");
     const double mach = iM >= 0 ? v[static_cast<std::size_t>(iM)] : 0.0;
     auto& p = polars[mach];
     p.mach = mach;

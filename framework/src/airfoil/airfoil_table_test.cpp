@@ -86,21 +86,40 @@ TEST(AirfoilTable, ShippedNaca0012IsSymmetricWithXfoilSlope) {
   EXPECT_NEAR((t.at(deg2rad(4), 0.3).cl - t.at(0.0, 0.3).cl) / 4.0, 0.117, 0.0035);
 }
 
+namespace {
+// "LINE: message" of the first diagnostic reading a table `text` (written as `name`) gives, or
+// "no error".
+std::string table_error(const std::string& name, const std::string& text) {
+  try {
+    AirfoilTable::read(write_table(name, text));
+  } catch (const ConfigError& e) {
+    return std::to_string(e.diagnostics()[0].loc.line) + ": " + e.diagnostics()[0].message;
+  }
+  return "no error";
+}
+}  // namespace
+
 // Issue 19: a negative C_d had been accepted; "no data rows" had had no line.
 TEST(AirfoilTable, RejectsNegativeDragAndLocatesEmptyTables) {
-  auto error = [](const std::string& name, const std::string& text) {
-    try {
-      AirfoilTable::read(write_table(name, text));
-    } catch (const ConfigError& e) {
-      return std::to_string(e.diagnostics()[0].loc.line) + ": " + e.diagnostics()[0].message;
-    }
-    return std::string("no error");
-  };
   const std::string rows = "-180,0,0.02\n-60,0,1\n0,0.1,0.01\n60,0,1\n150,0,1\n180,0,0.02\n";
-  EXPECT_EQ(error("rl_ok_cd.csv", "alpha_deg,cl,cd\n" + rows), "no error");
+  EXPECT_EQ(table_error("rl_ok_cd.csv", "alpha_deg,cl,cd\n" + rows), "no error");
   std::string negative = rows;
   negative.replace(negative.find("0.1,0.01"), 8, "0.1,-0.01");
-  EXPECT_EQ(error("rl_neg_cd.csv", "alpha_deg,cl,cd\n" + negative), "4: cd must not be negative, got -0.01");
-  EXPECT_EQ(error("rl_empty.csv", ""), "1: airfoil table has no data rows");
-  EXPECT_EQ(error("rl_header_only.csv", "# c\nalpha_deg,cl,cd\n\n"), "2: airfoil table has no data rows");
+  EXPECT_EQ(table_error("rl_neg_cd.csv", "alpha_deg,cl,cd\n" + negative), "4: cd must not be negative, got -0.01");
+  EXPECT_EQ(table_error("rl_empty.csv", ""), "1: airfoil table has no data rows");
+  EXPECT_EQ(table_error("rl_header_only.csv", "# c\nalpha_deg,cl,cd\n\n"), "2: airfoil table has no data rows");
+}
+
+// A coefficient of magnitude above 10 (C_l = 1e300 had run "ok" with C_T 0 and NaN blade maps) is
+// an error at its line.
+TEST(AirfoilTable, RejectsCoefficientsBeyondTen) {
+  const std::string head = "alpha_deg,cl,cd,cm\n-180,0,0.02,0\n-60,0,1,0\n";
+  const std::string tail = "60,0,1,0\n150,0,1,0\n180,0,0.02,0\n";
+  EXPECT_EQ(table_error("rl_cl10.csv", head + "0,10,0.01,0\n" + tail), "no error");
+  EXPECT_EQ(table_error("rl_cl_huge.csv", head + "0,1e300,0.01,0\n" + tail),
+            "4: cl = 1e300 lies outside [-10, 10], beyond any section coefficient");
+  EXPECT_EQ(table_error("rl_cd_huge.csv", head + "0,0.1,10.5,0\n" + tail),
+            "4: cd = 10.5 lies outside [-10, 10], beyond any section coefficient");
+  EXPECT_EQ(table_error("rl_cm_huge.csv", head + "0,0.1,0.01,-11\n" + tail),
+            "4: cm = -11 lies outside [-10, 10], beyond any section coefficient");
 }

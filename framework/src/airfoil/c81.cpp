@@ -93,9 +93,11 @@ class Reader {
     for (int i = 0; i < na; ++i) {
       double a = 0.0;
       t.v.push_back(list(nm, true, &a, name + " row " + std::to_string(i + 1) + " of " + std::to_string(na)));
-      if (name == "CD")
-        for (double x : t.v.back())
-          if (x < 0.0) fail("C81 CD: drag coefficient must not be negative, got " + std::to_string(x));
+      for (double x : t.v.back()) {
+        if (name == "CD" && x < 0.0) fail("C81 CD: drag coefficient must not be negative, got " + std::to_string(x));
+        if (!(std::abs(x) <= kMaxSectionCoefficient))
+          fail("C81 " + name + ": " + std::to_string(x) + " lies outside [-10, 10], beyond any section coefficient");
+      }
       if (!t.alpha.empty() && !(a > t.alpha.back())) fail("C81 " + name + ": angles must increase");
       t.alpha.push_back(a);
     }

@@ -192,5 +192,11 @@ TEST(C81, RejectsMalformedTablesWithLine) {
     v[41].replace(7, 7, "-0.0100");
     expect_error_at(join(v), 42, "negative CD");
   }
+  // a lift coefficient beyond ±10 (third CL row, line 5) is refused like the CSV form's
+  {
+    auto v = lines;
+    v[4].replace(7, 7, "12.0000");
+    expect_error_at(join(v), 5, "CL beyond 10");
+  }
   expect_error_at("", 1, "empty");  // had had no line
 }

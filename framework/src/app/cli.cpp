@@ -37,9 +37,9 @@ namespace {
 const char* kUsage =
     "usage: rotorlab <command> [options]\n"
     "commands:\n"
-    "  run CASE -o DIR [--set path=value]... [--quick] [--quiet]   run a case\n"
+    "  run CASE -o DIR [--set path=value]... [--quick] [--quiet] [--force]   run a case\n"
     "  check CASE [--set path=value]... [--quick]                   validate a case, run nothing\n"
-    "  study STUDY -o DIR [--quick] [--quiet]                       run variants and write a report\n"
+    "  study STUDY -o DIR [--quick] [--quiet] [--force]             run variants and write a report\n"
     "  plugins                                                      list plugin types\n"
     "  describe TYPE|case [--markdown|--json]                       parameters of a type\n"
     "  describe --all [--markdown]                                  every type (docs/plugins.md)\n"
@@ -100,8 +100,12 @@ std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, Ca
       c.quick = true;
     } else if (s == "--quiet") {
       c.quiet = true;
+    } else if (s == "--force" && need_out) {
+      c.force = true;
     } else if (!s.empty() && s[0] == '-') {
-      return "unknown option '" + s + "'" + std::string("; valid options: -o, --set, --quick, --quiet");
+      return "unknown option '" + s + "'" +
+             std::string(need_out ? "; valid options: -o, --set, --quick, --quiet, --force"
+                                  : "; valid options: --set, --quick");
     } else if (c.file.empty()) {
       c.file = s;
     } else {
@@ -115,13 +119,48 @@ std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, Ca
 
 }  // namespace
 
+const std::vector<std::string>& run_output_entries() {
+  static const std::vector<std::string> e{"summary.json", "loads.csv", "config.yaml", "blade", "wake", "body"};
+  return e;
+}
+
+std::string claim_output_dir(const std::string& dir, bool force) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(dir, ec))) return "";
+  if (!fs::is_directory(dir, ec)) return "output '" + dir + "' exists and is not a directory";
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir, ec)) names.push_back(e.path().filename().string());
+  if (ec) return "cannot read output directory '" + dir + "': " + ec.message();
+  if (names.empty()) return "";
+  if (!force) {
+    std::sort(names.begin(), names.end());
+    std::string list;
+    for (std::size_t i = 0; i < names.size() && i < 4; ++i) list += (i ? ", '" : "'") + names[i] + "'";
+    if (names.size() > 4) list += ", ...";
+    return "output directory '" + dir + "' is not empty (it holds " + list +
+           "); choose a new -o DIR, or pass --force to replace an earlier run's outputs there";
+  }
+  for (const auto& n : run_output_entries()) {
+    fs::remove_all(fs::path(dir) / n, ec);
+    if (ec) return "cannot remove '" + (fs::path(dir) / n).string() + "': " + ec.message();
+  }
+  return "";
+}
+
 /// Loads a case (extends, quick overrides, --set), loads its plugins and validates it.
 CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& services) {
   ConfigNode root = load_case(a.file);
   if (a.quick) {
     if (const ConfigNode* q = root.find("quick"); q && q->is_map()) {
       std::vector<std::string> sets;
-      for (const auto& e : q->map) sets.push_back(e.key + "=" + e.value.to_yaml());
+      for (const auto& e : q->map) {
+        ConfigNode v = e.value;
+        if (e.key == "plugins" && v.is_seq())  // relative to the file of the quick: block, as plugins: is
+          for (auto& p : v.seq)
+            if (p.is_scalar() && fs::path(p.scalar).is_relative())
+              p.scalar = (fs::absolute(fs::path(p.loc.file).parent_path()) / p.scalar).lexically_normal().string();
+        sets.push_back(e.key + "=" + v.to_yaml());
+      }
       apply_overrides(root, sets);
     }
   }
@@ -130,6 +169,11 @@ CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& ser
     std::vector<Diagnostic> d;
     for (const auto& p : pl->seq) {
       fs::path f(p.scalar);
+      if (f.is_relative() && p.loc.file.rfind("<command line", 0) == 0) {
+        d.push_back(Diagnostic{p.loc, "plugins", "plugin library '" + p.scalar + "' given on the command line is a relative path",
+                               "give an absolute path: plugin paths are never resolved against the current directory"});
+        continue;
+      }
       if (f.is_relative()) f = fs::path(p.loc.file).parent_path() / f;
       try {
         host.load_library(f.string());
@@ -168,6 +212,10 @@ int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& h
   // Build every plugin object before anything is written: a constructor that rejects its
   // parameters (Params::fail) must leave no output behind.
   Simulation sim(cfg, host, services, RunOptions{a.out, a.quiet});
+  if (const std::string why = claim_output_dir(a.out, a.force); !why.empty()) {
+    std::fprintf(stderr, "rotorlab: error: %s\n", why.c_str());
+    return 2;
+  }
   std::error_code ec;
   fs::create_directories(a.out, ec);
   if (ec) {
@@ -191,15 +239,15 @@ int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& h
     throw;  // reported by cli_main (exit 1)
   }
   write_summary(a.out, cfg, host, result, result.status, "", prov);
-  for (const auto& why : result.status_reasons)
-    std::fprintf(stderr, "[rotorlab] status %s: %s\n", result.status.c_str(), why.c_str());
+  if (!result.status_reasons.empty()) std::fprintf(stderr, "[rotorlab] status %s:\n", result.status.c_str());
+  for (const auto& why : result.status_reasons) std::fprintf(stderr, "[rotorlab]   %s\n", why.c_str());
   if (!a.quiet) {
     for (const auto& c : result.components)
       if (c.kind == "rotor")
         std::fprintf(stderr, "[rotorlab] %-10s CT %.6g  CP %.6g  CMz %.6g\n", c.name.c_str(), c.ct, c.cp, c.cf(5));
     std::fprintf(stderr, "[rotorlab] wrote %s/summary.json (%.2f s)\n", a.out.c_str(), result.wall_time);
   }
-  return 0;
+  return result.status == "failed" ? 1 : 0;
 }
 
 // `rotorlab bench case CASE [--repeat N] [--set ...] [--quick] --json`: times whole runs.

@@ -16,7 +16,16 @@ struct CaseArgs {
   std::string file, out;
   std::vector<std::string> sets;  ///< --set path=value, in order
   bool quick = false, quiet = false;
+  bool force = false;  ///< --force: a non-empty output directory's earlier run outputs are replaced
 };
+
+/// The run outputs rotorlab writes into an output directory (files and folders, docs/output.md).
+ROTORLAB_API const std::vector<std::string>& run_output_entries();
+
+/// "" when `dir` may take a new run: it does not exist, is empty, or `force` is set (then the
+/// entries of run_output_entries() are removed from it, other files stay). Otherwise the message
+/// for the user, naming the first entries found.
+ROTORLAB_API std::string claim_output_dir(const std::string& dir, bool force);
 
 /// Loads a case (extends, `quick:` overrides when quick or CI=true, then --set), loads the
 /// libraries of its `plugins:` list and validates it. Throws ConfigError with every diagnostic.

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -308,6 +309,39 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
   const double gam = fp.get_or<double>("flight_path_deg", 0.0), beta = fp.get_or<double>("sideslip_deg", 0.0);
   c.flight.freestream = c.speed * Vec3(std::cos(gam) * std::cos(beta), std::cos(gam) * std::sin(beta),
                                        -std::sin(gam));
+  // Compressibility: the section tables' Prandtl–Glauert correction, the lifting lines, the panel
+  // bodies and the wakes are subsonic models, so the flight and the advancing blade tips must be too.
+  {
+    const double a = c.flight.speed_of_sound;
+    auto num = [](double v) {
+      char s[32];
+      std::snprintf(s, sizeof s, "%.4g", v);
+      return std::string(s);
+    };
+    const SourceLocation floc = fp.has("speed")           ? fp.location("speed")
+                                : fp.has("advance_ratio") ? fp.location("advance_ratio")
+                                                          : top;
+    if (!(c.speed / a < 1.0)) {
+      b.error(floc, fp.has("advance_ratio") ? "flight.advance_ratio" : "flight.speed",
+              "flight Mach number V/a = " + num(c.speed) + "/" + num(a) + " = " + num(c.speed / a) +
+                  " is not below 1; the blade, body and wake models are subsonic",
+              "lower the flight speed (or check flight.speed_of_sound)");
+    } else if (rotors && rotors->is_map()) {
+      for (const RotorConfig& rc : c.rotors) {
+        const RotorSetup& s = rc.setup;
+        const ConfigNode* node = rotors->find(s.name);
+        const Vec3& v = c.flight.freestream;
+        const double vn = v.dot(s.e3), vin = (v - vn * s.e3).norm();
+        const double mt = std::hypot(s.tip_speed() + vin, vn) / a;
+        if (!(mt < 1.0))
+          b.error(node ? node->loc : top, "rotors." + s.name,
+                  "advancing-tip Mach number " + num(mt) + " is not below 1 (tip speed " + num(s.tip_speed()) +
+                      " m/s, in-plane flight speed " + num(vin) + " m/s, axial " + num(std::abs(vn)) +
+                      " m/s, speed of sound " + num(a) + " m/s); the blade and wake models are subsonic",
+                  "lower the rotational speed or the flight speed");
+      }
+    }
+  }
 
   // wake, trim, bodies
   if (const ConfigNode* w = root.find("wake")) {

@@ -89,6 +89,23 @@ void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHo
   j.value("tip_speed", cfg.basis.tip_speed);
   j.value("advance_ratio", cfg.speed / cfg.basis.tip_speed);
   j.end_object();
+  if (!r.blade_solves.empty()) {
+    j.begin_object("blade_solves");
+    for (const BladeSolveStats& b : r.blade_solves) {
+      j.begin_object(b.name);
+      j.value("tolerance", b.tolerance);
+      j.value("solves", b.solves);
+      j.value("unconverged", b.unconverged);
+      j.value("max_residual", b.max_residual);
+      j.begin_object("averaging_window");
+      j.value("solves", b.window_solves);
+      j.value("unconverged", b.window_unconverged);
+      j.value("max_residual", b.window_max_residual);
+      j.end_object();
+      j.end_object();
+    }
+    j.end_object();
+  }
   j.begin_object("components");
   for (const auto& c : r.components) {
     j.begin_object(c.name);

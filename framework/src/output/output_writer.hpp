@@ -4,15 +4,13 @@
 #include "config/case_config.hpp"
 #include "sim/simulation.hpp"
 
+#include <rotorlab/output_file.hpp>
+
 #include <fstream>
 #include <string>
 
 namespace rotorlab {
 
-/// Writes `content` to `path` atomically (temporary file in the same directory, then rename; a
-/// link at `path` is replaced, not written through). Throws Error naming the file and the
-/// system's reason (errno) when a write, the close or the rename fails; the temporary is removed.
-ROTORLAB_API void write_file_atomic(const std::string& path, const std::string& content);
 
 /// How a run was started, recorded in summary.json under "run".
 struct RunProvenance {

@@ -4,13 +4,146 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
+#include <elf.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 namespace fs = std::filesystem;
 
 namespace rotorlab {
+
+namespace {
+
+constexpr off_t kMaxLibraryBytes = off_t(1) << 30;  // 1 GiB
+
+#if defined(__x86_64__)
+constexpr int kMachine = EM_X86_64;
+#elif defined(__aarch64__)
+constexpr int kMachine = EM_AARCH64;
+#else
+constexpr int kMachine = -1;  // not checked
+#endif
+
+// The fields of two build fingerprints ("gcc ...; c++ ...; ...; align 64") that differ, with a
+// word on the usual cause.
+std::string fingerprint_difference(const std::string& plugin, const std::string& kernel) {
+  auto fields = [](const std::string& s) {
+    std::vector<std::string> f;
+    std::size_t b = 0;
+    for (std::size_t e; (e = s.find("; ", b)) != std::string::npos; b = e + 2) f.push_back(s.substr(b, e - b));
+    f.push_back(s.substr(b));
+    return f;
+  };
+  const auto p = fields(plugin), k = fields(kernel);
+  std::string d;
+  for (std::size_t i = 0; i < std::max(p.size(), k.size()); ++i) {
+    const std::string a = i < p.size() ? p[i] : "", c = i < k.size() ? k[i] : "";
+    if (a == c) continue;
+    d += (d.empty() ? "" : ", ") + std::string("'") + a + "' against '" + c + "'";
+    if (a.rfind("align", 0) == 0)
+      d += " (Eigen's alignment follows the instruction set: compile the plugin with the kernel's -march; "
+           "rotorlab builds with -march=native unless ROTORLAB_NATIVE=OFF)";
+  }
+  return d;
+}
+
+// Reads the plugin note from the ELF file before it is loaded: the file must be a regular file of
+// at most 1 GiB, an ELF shared object for this machine whose segments lie inside the file (a
+// truncated library would fault when mapped), with a .rotorlab_plugin section holding a note of
+// this ABI and build fingerprint. Throws Error otherwise; no code of the library has run.
+void inspect_library_file(const std::string& file) {
+  struct stat st{};
+  if (::stat(file.c_str(), &st) != 0)
+    throw Error("cannot load plugin library '" + file + "': " + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) throw Error("cannot load plugin library '" + file + "': not a regular file");
+  if (st.st_size > kMaxLibraryBytes)
+    throw Error("cannot load plugin library '" + file + "': larger than 1 GiB");
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw Error("cannot load plugin library '" + file + "': " + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
+    throw Error("cannot load plugin library '" + file + "': not a regular file");
+  const off_t size = st.st_size;
+  auto bad = [&](const std::string& why) { return Error("cannot load plugin library '" + file + "': " + why); };
+  auto read_at = [&](void* buf, std::size_t n, std::uint64_t off, const char* what) {
+    if (off > static_cast<std::uint64_t>(size) || n > static_cast<std::uint64_t>(size) - off)
+      throw bad(std::string("truncated or corrupt ELF file (") + what + " beyond its " + std::to_string(size) +
+                " bytes)");
+    if (::pread(fd, buf, n, static_cast<off_t>(off)) != static_cast<ssize_t>(n))
+      throw bad(std::string("cannot read its ") + what + ": " + std::strerror(errno));
+  };
+  Elf64_Ehdr eh{};
+  if (size < static_cast<off_t>(sizeof eh)) throw bad("not an ELF shared library (" + std::to_string(size) + " bytes)");
+  read_at(&eh, sizeof eh, 0, "ELF header");
+  if (std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0) throw bad("not an ELF shared library");
+  if (eh.e_ident[EI_CLASS] != ELFCLASS64 || eh.e_ident[EI_DATA] != ELFDATA2LSB)
+    throw bad("not a 64-bit little-endian ELF file");
+  if (eh.e_type != ET_DYN) throw bad("not a shared library (ELF type " + std::to_string(eh.e_type) + ")");
+  if (kMachine >= 0 && eh.e_machine != kMachine)
+    throw bad("built for another machine (ELF machine " + std::to_string(eh.e_machine) + ")");
+  if (eh.e_phentsize != sizeof(Elf64_Phdr) || eh.e_shentsize != sizeof(Elf64_Shdr))
+    throw bad("corrupt ELF header");
+  for (unsigned i = 0; i < eh.e_phnum; ++i) {
+    Elf64_Phdr ph{};
+    read_at(&ph, sizeof ph, eh.e_phoff + std::uint64_t(i) * sizeof ph, "program header");
+    if (ph.p_type == PT_LOAD && (ph.p_offset > static_cast<std::uint64_t>(size) ||
+                                 ph.p_filesz > static_cast<std::uint64_t>(size) - ph.p_offset))
+      throw bad("truncated: a loadable segment ends at byte " + std::to_string(ph.p_offset + ph.p_filesz) +
+                " of a " + std::to_string(size) + "-byte file");
+  }
+  const char* kNoNote = "'%s' is not a rotorlab plugin (no " ROTORLAB_PLUGIN_NOTE_SECTION
+                        " section: a library built before plugin ABI 7 has none; rebuild it)";
+  auto no_note = [&] {
+    char m[1024];
+    std::snprintf(m, sizeof m, kNoNote, file.c_str());
+    return Error(m);
+  };
+  if (eh.e_shnum == 0 || eh.e_shstrndx >= eh.e_shnum) throw no_note();
+  Elf64_Shdr names{};
+  read_at(&names, sizeof names, eh.e_shoff + std::uint64_t(eh.e_shstrndx) * sizeof names, "section header");
+  if (names.sh_size > (1u << 20)) throw bad("corrupt section-name table");
+  std::string strtab(names.sh_size, '\0');
+  read_at(strtab.data(), strtab.size(), names.sh_offset, "section-name table");
+  for (unsigned i = 0; i < eh.e_shnum; ++i) {
+    Elf64_Shdr sh{};
+    read_at(&sh, sizeof sh, eh.e_shoff + std::uint64_t(i) * sizeof sh, "section header");
+    if (sh.sh_name >= strtab.size() || std::strcmp(strtab.c_str() + sh.sh_name, ROTORLAB_PLUGIN_NOTE_SECTION) != 0)
+      continue;
+    if (sh.sh_size != sizeof(PluginNote) || sh.sh_type != SHT_PROGBITS)
+      throw bad("its " ROTORLAB_PLUGIN_NOTE_SECTION " section is not a rotorlab plugin note");
+    PluginNote note{};
+    read_at(&note, sizeof note, sh.sh_offset, "plugin note");
+    note.magic[sizeof note.magic - 1] = '\0';
+    note.fingerprint[sizeof note.fingerprint - 1] = '\0';
+    if (std::strcmp(note.magic, kPluginNoteMagic) != 0)
+      throw bad("its " ROTORLAB_PLUGIN_NOTE_SECTION " section is not a rotorlab plugin note");
+    if (note.abi != kPluginAbiVersion)
+      throw Error("plugin '" + file + "' was built for plugin ABI " + std::to_string(note.abi) +
+                  " but this rotorlab has plugin ABI " + std::to_string(kPluginAbiVersion) +
+                  "; rebuild the plugin against this rotorlab");
+    const std::string fp = note.fingerprint;
+    if (fp != ROTORLAB_BUILD_FINGERPRINT)
+      throw Error("plugin '" + file + "' has build fingerprint [" + fp + "] but this rotorlab has [" +
+                  ROTORLAB_BUILD_FINGERPRINT + "]; they differ in " +
+                  fingerprint_difference(fp, ROTORLAB_BUILD_FINGERPRINT) + "; rebuild the plugin against this rotorlab");
+    return;
+  }
+  throw no_note();
+}
+
+}  // namespace
 
 const std::vector<std::string>& plugin_kinds() {
   static const std::vector<std::string> k{"wake", "blade", "body", "trim"};
@@ -60,10 +193,17 @@ void PluginHost::load_library(const std::string& file) {
   std::error_code ec;
   const std::string canon = fs::weakly_canonical(file, ec).string();
   if (std::find(loaded_files_.begin(), loaded_files_.end(), canon) != loaded_files_.end()) return;
+  inspect_library_file(file);  // before any code of the library runs
   auto lib = std::make_shared<boost::dll::shared_library>();
-  boost::dll::fs::error_code dec;
-  lib->load(file, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, dec);
-  if (dec) throw Error("cannot load plugin library '" + file + "': " + dec.message());
+  try {
+    lib->load(file, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  } catch (const std::exception& e) {  // Boost.DLL's message carries dlerror()'s
+    std::string why = e.what();
+    const auto at = why.find("dlerror system message: ");
+    if (at != std::string::npos) why = why.substr(at + 24);
+    if (!why.empty() && why.back() == ')') why.pop_back();
+    throw Error("cannot load plugin library '" + file + "': " + why);
+  }
   if (!lib->has("rotorlab_abi_version"))
     throw Error("'" + file + "' is not a rotorlab plugin (no rotorlab_abi_version symbol)");
   const int abi = lib->get_alias<int()>("rotorlab_abi_version")();
@@ -73,9 +213,9 @@ void PluginHost::load_library(const std::string& file) {
                 " but this rotorlab has plugin ABI " + std::to_string(kPluginAbiVersion) +
                 "; rebuild the plugin against this rotorlab");
   if (fp != ROTORLAB_BUILD_FINGERPRINT)
-    throw Error("plugin '" + file + "' has build fingerprint [" + fp +
-                "] but this rotorlab has [" + ROTORLAB_BUILD_FINGERPRINT +
-                "]; rebuild the plugin against this rotorlab");
+    throw Error("plugin '" + file + "' has build fingerprint [" + fp + "] but this rotorlab has [" +
+                ROTORLAB_BUILD_FINGERPRINT + "]; they differ in " + fingerprint_difference(fp, ROTORLAB_BUILD_FINGERPRINT) +
+                "; rebuild the plugin against this rotorlab");
   if (!lib->has("rotorlab_register_v1"))
     throw Error("plugin '" + file + "' has no rotorlab_register_v1 entry point");
   std::string info = lib->has("rotorlab_plugin_info")
@@ -99,7 +239,12 @@ void PluginHost::load_default_paths() {
     std::string s(env), cur;
     for (char c : s + ":") {
       if (c == ':') {
-        if (!cur.empty()) dirs_.push_back(cur);
+        if (!cur.empty() && fs::path(cur).is_absolute()) {
+          dirs_.push_back(cur);
+        } else if (!cur.empty()) {
+          warnings_.push_back("ROTORLAB_PLUGIN_PATH entry '" + cur +
+                              "' ignored: entries must be absolute (the current directory is never searched)");
+        }
         cur.clear();
       } else {
         cur += c;

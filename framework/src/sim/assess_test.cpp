@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace rotorlab;
 
@@ -110,4 +111,76 @@ TEST(AssessResult, UnconvergedTrimIsUntrimmed) {
   EXPECT_EQ(res.status, "untrimmed");
   ASSERT_EQ(res.status_reasons.size(), 1u);
   EXPECT_EQ(res.status_reasons[0], "trim not converged: residual 0.0001 above the tolerance 2e-05");
+}
+
+// Negative thrust at positive collective: pitch 8° at 0.75R in hover gives no thrust → implausible;
+// the same pitch in a climb whose inflow angle atan(λ_c/0.75) = 9.5° exceeds it is not judged.
+TEST(AssessResult, NoThrustAtPositivePitchIsImplausible) {
+  const std::vector<RotorSetup> r{rotor(Vec3::Zero(), Vec3::UnitZ())};
+  RunResult hover, climb;
+  hover.components = {loads("rotor", Vec3::UnitZ(), -1e-4, 1e-4)};
+  hover.components[0].pitch_075 = deg2rad(8.0);
+  climb.components = hover.components;
+  assess_result(config(Vec3::Zero()), r, hover);
+  assess_result(config(Vec3(0, 0, -12.5)), r, climb);  // λ_c = 0.125: air flows up through the disk
+  EXPECT_EQ(hover.status, "implausible");
+  ASSERT_EQ(hover.status_reasons.size(), 1u);
+  EXPECT_EQ(hover.status_reasons[0],
+            "rotor 'rotor': thrust C_T = -0.0001 is not positive at blade pitch 8 deg at 0.75R (inflow angle "
+            "of its axial flight 0 deg)");
+  EXPECT_EQ(climb.status, "ok");
+}
+
+// A control beyond ±90° (a trim law chasing an unreachable target) is implausible; mean loads that
+// are not finite make the run "failed", which wins over the others.
+TEST(AssessResult, AbsurdControlsAndNonFiniteLoads) {
+  const CaseConfig cfg = config(Vec3::Zero());
+  const std::vector<RotorSetup> r{rotor(Vec3::Zero(), Vec3::UnitZ())};
+  RunResult res;
+  res.components = {loads("rotor", Vec3::UnitZ(), 0.005, 3e-4)};
+  res.controls.names = {"rotor.theta0"};
+  res.controls.values = Eigen::VectorXd::Constant(1, deg2rad(3039.0));
+  assess_result(cfg, r, res);
+  EXPECT_EQ(res.status, "implausible");
+  ASSERT_EQ(res.status_reasons.size(), 1u);
+  EXPECT_EQ(res.status_reasons[0], "control 'rotor.theta0' = 3.04e+03 deg is beyond +-90 deg");
+  res.status = "ok";
+  res.status_reasons.clear();
+  res.components[0].cf(3) = std::numeric_limits<double>::quiet_NaN();
+  assess_result(cfg, r, res);
+  EXPECT_EQ(res.status, "failed");
+  ASSERT_EQ(res.status_reasons.size(), 2u);
+  EXPECT_EQ(res.status_reasons[0], "the mean loads of 'rotor' are not finite");
+}
+
+// Blade solves above their tolerance in the averaging window make the run "unconverged" (outside
+// the window they are only counted); an unconverged trim as well does not change that status.
+TEST(AssessResult, UnconvergedBladeSolvesInTheWindow) {
+  const CaseConfig cfg = config(Vec3::Zero());
+  const std::vector<RotorSetup> r{rotor(Vec3::Zero(), Vec3::UnitZ())};
+  RunResult start, window;
+  start.components = {loads("rotor", Vec3::UnitZ(), 0.005, 3e-4)};
+  BladeSolveStats b;
+  b.name = "rotor";
+  b.solves = 100;
+  b.unconverged = 7;
+  b.max_residual = 0.08;
+  b.tolerance = 1e-6;
+  b.window_solves = 36;
+  start.blade_solves = {b};
+  window = start;
+  window.blade_solves[0].window_unconverged = 4;
+  window.blade_solves[0].window_max_residual = 0.0164;
+  window.trim.has_targets = true;
+  window.trim.residual = 1e-3;
+  window.trim.tolerance = 1e-5;
+  assess_result(cfg, r, start);
+  assess_result(cfg, r, window);
+  EXPECT_EQ(start.status, "ok");
+  EXPECT_EQ(window.status, "unconverged");
+  ASSERT_EQ(window.status_reasons.size(), 2u);
+  EXPECT_EQ(window.status_reasons[0],
+            "rotor 'rotor': blade solve not converged in 4 of 36 sub-steps of the averaging window (largest "
+            "residual 0.0164, tolerance 1e-06)");
+  EXPECT_EQ(window.status_reasons[1], "trim not converged: residual 0.001 above the tolerance 1e-05");
 }

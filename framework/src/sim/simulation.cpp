@@ -85,6 +85,22 @@ struct Simulation::Impl {
   } transit_source;
   bool count_transit = false;  // the wake takes released elements: they induce velocity in transit
   long n_avg = 0;
+  std::vector<BladeSolveStats> solve_stats;  // one per rotor
+  long window_steps() const {  // the averaging window: the last average_revs whole revolutions
+    return scene.reference_omega > 0 ? static_cast<long>(cfg.time.average_revs) * cfg.time.steps_per_rev : 1;
+  }
+  void count_solve(BladeSolveStats& c, const BladeSolution& s, long n) const {
+    const bool bad = !(s.residual <= s.tolerance);
+    const bool in_window = n >= cfg.time.steps - window_steps();
+    c.tolerance = std::max(c.tolerance, s.tolerance);
+    ++c.solves;
+    c.unconverged += bad;
+    c.max_residual = std::max(c.max_residual, s.residual);
+    if (!in_window) return;
+    ++c.window_solves;
+    c.window_unconverged += bad;
+    c.window_max_residual = std::max(c.window_max_residual, s.residual);
+  }
   std::vector<std::vector<MapRow>> maps;
   double t_blades = 0, t_bodies = 0, t_trim = 0, t_wake = 0, t_output = 0;  // phase wall times [s]
   static double now() {
@@ -126,6 +142,8 @@ struct Simulation::Impl {
       surfaces.back()->initialize(setups[i], cfg.flight);
     }
     solutions.resize(setups.size());
+    solve_stats.resize(setups.size());
+    for (std::size_t i = 0; i < setups.size(); ++i) solve_stats[i].name = setups[i].name;
     for (const auto& b : cfg.bodies) {
       bodies.push_back(host.create<Body>(*b.entry, b.params, services));
       BodySetup bs;
@@ -193,6 +211,24 @@ struct Simulation::Impl {
     }
   }
 
+  // The sectional results too: a blade model can return finite (even zero) forces from a NaN
+  // inflow or angle of attack.
+  static void check_solution(const BladeSolution& s, const RotorSetup& su, const Step& st) {
+    const Eigen::Index n = s.alpha.size();
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double v[6] = {s.alpha(j), s.cl(j), s.cd(j), s.gamma(j), s.inflow(j), s.mach(j)};
+      bool ok = s.force.col(j).allFinite();
+      for (double x : v) ok = ok && std::isfinite(x);
+      if (ok) continue;
+      std::ostringstream os;
+      os << "run diverged: rotor '" << su.name << "' blade solution is not finite at step " << st.index + 1
+         << " (t = " << st.time << " s): blade " << j / s.stations << ", r/R = "
+         << s.r(j % s.stations) / su.radius << ": inflow " << s.inflow(j) << ", alpha " << s.alpha(j) << " rad, cl "
+         << s.cl(j) << ", gamma " << s.gamma(j) << " m^2/s; the files written so far are kept";
+      throw Error(os.str());
+    }
+  }
+
   void step(long n, std::ofstream& csv) {
     const double dt = cfg.time.dt;
     Step st{n, (n + 1) * dt, dt};
@@ -216,6 +252,7 @@ struct Simulation::Impl {
       for (std::size_t i = 0; i < surfaces.size(); ++i) {
         surfaces[i]->solve(ss, onsets[i], solutions[i]);
         surfaces[i]->release(released);
+        count_solve(solve_stats[i], solutions[i], n);
       }
     }
     double t1 = now();
@@ -249,6 +286,7 @@ struct Simulation::Impl {
       rv.own_ct = l.force.dot(su.e3) / (cfg.flight.density * kPi * su.radius * su.radius *
                                         su.tip_speed() * su.tip_speed());
       check_finite(rv.loads.cf, rv.loads.cp, "rotor '" + su.name + "'", st);
+      check_solution(s, su, st);
       vehicle += rv.loads.cf;
     }
     for (std::size_t i = 0; i < bodies.size(); ++i) {
@@ -321,8 +359,7 @@ struct Simulation::Impl {
     csv.flush();
     if (!csv) throw Error("cannot write '" + loads_path() + "': " + std::strerror(errno));
     // averaging window: the last average_revs whole revolutions (or the last step without rotors)
-    const long window = scene.reference_omega > 0 ? static_cast<long>(cfg.time.average_revs) * cfg.time.steps_per_rev : 1;
-    if (n >= cfg.time.steps - window) {
+    if (n >= cfg.time.steps - window_steps()) {
       std::size_t k = 0;
       for (const auto& r : scene.rotors) {
         sums[k].ct += r.loads.ct;
@@ -442,10 +479,15 @@ RunResult Simulation::run() {
     c.cf /= static_cast<double>(s.n_avg);
     res.components.push_back(c);
   }
+  for (std::size_t i = 0; i < s.setups.size() && i < res.components.size(); ++i) {
+    const RotorSetup& su = s.setups[i];
+    res.components[i].pitch_075 = s.rotor_state(i, s.scene.time).theta0 + su.twist_at(0.75 * su.radius);
+  }
   if (s.wake) s.wake->diagnostics(res.wake);
   res.phases = {{"blades", s.t_blades}, {"bodies", s.t_bodies}, {"trim", s.t_trim},
                 {"wake", s.t_wake}, {"output", s.t_output}};
   res.controls = s.controls;
+  res.blade_solves = s.solve_stats;
   if (s.trim) res.trim = s.trim->status();
   assess_result(s.cfg, s.setups, res);
   res.steps = N;
@@ -461,6 +503,34 @@ void assess_result(const CaseConfig& cfg, const std::vector<RotorSetup>& rotors,
   };
   const CoefficientBasis& basis = cfg.basis;
   const Vec3 vinf = cfg.flight.freestream;
+  auto rank = [](const std::string& st) {
+    return st == "failed" ? 3 : st == "implausible" ? 2 : st == "ok" ? 0 : 1;
+  };
+  auto set = [&](const char* status, std::string why) {
+    if (rank(status) > rank(r.status)) r.status = status;
+    r.status_reasons.push_back(std::move(why));
+  };
+  for (const ComponentSummary& c : r.components)
+    if (!std::isfinite(c.ct) || !std::isfinite(c.cp) || !c.cf.allFinite())
+      set("failed", "the mean loads of '" + c.name + "' are not finite");
+  for (Eigen::Index k = 0; k < r.controls.values.size(); ++k)
+    if (!(std::abs(r.controls.values(k)) <= 0.5 * kPi))
+      set("implausible", "control '" + (k < static_cast<Eigen::Index>(r.controls.names.size())
+                                            ? r.controls.names[static_cast<std::size_t>(k)]
+                                            : std::to_string(k)) +
+                             "' = " + num(rad2deg(r.controls.values(k))) + " deg is beyond +-90 deg");
+  for (std::size_t i = 0; i < rotors.size() && i < r.components.size(); ++i) {
+    const ComponentSummary& c = r.components[i];
+    if (!std::isfinite(c.pitch_075)) continue;
+    const RotorSetup& su = rotors[i];
+    const double ct = c.cf.head<3>().dot(su.e3);
+    const double lambda_c = -vinf.dot(su.e3) / su.tip_speed();
+    const double phi = std::atan(lambda_c / 0.75);
+    if (c.pitch_075 > phi + deg2rad(2.0) && !(ct > 0.0))
+      set("implausible", "rotor '" + c.name + "': thrust C_T = " + num(ct) + " is not positive at blade pitch " +
+                             num(rad2deg(c.pitch_075)) + " deg at 0.75R (inflow angle of its axial flight " +
+                             num(rad2deg(phi) + 0.0) + " deg)");
+  }
   std::vector<char> done(rotors.size(), 0);
   for (std::size_t i = 0; i < rotors.size(); ++i) {
     if (done[i] || i >= r.components.size()) continue;
@@ -490,19 +560,22 @@ void assess_result(const CaseConfig& cfg, const std::vector<RotorSetup>& rotors,
     // of a monoplane's induced drag at gap/span 0.07), so the pair's bound is 0.8 of the ideal.
     const double share = group.size() > 1 ? 0.8 : 1.0;
     if (energy < share * ideal) {
-      r.status = "implausible";
-      r.status_reasons.push_back(
+      set("implausible",
           "rotor " + names + ": power into the air C_P + C_F.V/(OmegaR) = " + num(energy / basis.power_scale()) +
           " is below " + (group.size() > 1 ? "0.8 of " : "") + "the ideal induced power " +
           num(ideal / basis.power_scale()) + " of its thrust C_T = " + num(thrust / basis.force_scale()) +
           " (Glauert momentum theory; in hover: figure of merit above 1)");
     }
   }
-  if (r.trim.has_targets && !r.trim.converged) {
-    if (r.status == "ok") r.status = "untrimmed";
-    r.status_reasons.push_back("trim not converged: residual " + num(r.trim.residual) + " above the tolerance " +
-                               num(r.trim.tolerance));
-  }
+  for (const BladeSolveStats& b : r.blade_solves)
+    if (b.window_unconverged > 0)
+      set("unconverged", "rotor '" + b.name + "': blade solve not converged in " + std::to_string(b.window_unconverged) +
+                             " of " + std::to_string(b.window_solves) +
+                             " sub-steps of the averaging window (largest residual " + num(b.window_max_residual) +
+                             ", tolerance " + num(b.tolerance) + ")");
+  if (r.trim.has_targets && !r.trim.converged)
+    set("untrimmed", "trim not converged: residual " + num(r.trim.residual) + " above the tolerance " +
+                         num(r.trim.tolerance));
 }
 
 }  // namespace rotorlab

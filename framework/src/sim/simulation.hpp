@@ -22,6 +22,7 @@
 #include "plugin/plugin_host.hpp"
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,20 +42,34 @@ struct ComponentSummary {
   std::string name, kind;
   double ct = 0.0, cp = 0.0;
   Coeff6 cf = Coeff6::Zero();
+  /// Rotors: blade pitch at 0.75R, θ0 + θ_tw(0.75R), at the end of the run [rad]; NaN otherwise.
+  double pitch_075 = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// How one rotor's blade solves converged (BladeSolution::residual against ::tolerance), over the
+/// whole run and over the averaging window.
+struct BladeSolveStats {
+  std::string name;
+  long solves = 0, unconverged = 0;                ///< whole run
+  long window_solves = 0, window_unconverged = 0;  ///< averaging window
+  double max_residual = 0.0, window_max_residual = 0.0, tolerance = 0.0;
 };
 
 struct RunResult {
   std::vector<ComponentSummary> components;  ///< rotors, bodies, then "vehicle"
   ControlSet controls;
   TrimStatus trim;
+  std::vector<BladeSolveStats> blade_solves;  ///< one per rotor
   long steps = 0;
   double wall_time = 0.0;
   WakeDiagnostics wake;  ///< the wake model's end-of-run diagnostics
   /// Wall time per phase of the time step [s]: blades (kinematics, onset, solve, release over the
   /// sub-steps), bodies, trim (loads and the trim law), wake (WakeModel::advance), output.
   std::vector<std::pair<std::string, double>> phases;
-  /// "ok", "untrimmed" (the trim law's residual above its tolerance) or "implausible" (a result no
-  /// physical rotor can give, see assess_result); `status_reasons` says which and by how much.
+  /// "ok", "untrimmed" (the trim law's residual above its tolerance), "unconverged" (a blade solve
+  /// above its tolerance in the averaging window), "implausible" (a result no
+  /// physical rotor can give, see assess_result) or "failed" (not finite); `status_reasons` says
+  /// which and by how much.
   std::string status = "ok";
   std::vector<std::string> status_reasons;
 };
@@ -66,8 +81,12 @@ struct RunResult {
 /// (momentum_theory.hpp) at the rotor's own advance and inflow ratios. In hover this is FM ≤ 1; for a
 /// propeller in axial flight it is P ≥ T (V + v_i). A coaxial pair is a biplane, which can go below
 /// the one-disk minimum (Prandtl 1924, "Induced drag of multiplanes", NACA TN 182: about 0.85 of the
-/// monoplane at gap/span 0.07): its bound is 0.8 of the pair's ideal. Adds the reasons to `r` and
-/// sets r.status to "implausible"; an unconverged trim sets "untrimmed" (implausible wins).
+/// monoplane at gap/span 0.07): its bound is 0.8 of the pair's ideal. Also implausible: a rotor
+/// whose thrust is not positive although its blade pitch at 0.75R exceeds the inflow angle of its
+/// axial flight, atan(λ_c/0.75), by more than 2° (negative thrust at positive collective), and a
+/// control beyond ±90°. Mean loads that are not finite set "failed". A blade solve above its
+/// tolerance in the averaging window sets "unconverged", an unconverged trim "untrimmed" (failed >
+/// implausible > unconverged, untrimmed). Adds the reasons to `r`.
 ROTORLAB_API void assess_result(const CaseConfig& cfg, const std::vector<RotorSetup>& rotors, RunResult& r);
 
 class ROTORLAB_API Simulation {

@@ -17,7 +17,7 @@ namespace rotorlab {
 namespace {
 
 const char* kStudyUsage =
-    "usage: rotorlab study STUDY.yaml -o DIR [--quick] [--quiet] [--only NAME] [--report-only]\n";
+    "usage: rotorlab study STUDY.yaml -o DIR [--quick] [--quiet] [--force] [--only NAME] [--report-only]\n";
 
 struct Variant {
   std::string name, label, file;  // file: absolute case path
@@ -207,7 +207,7 @@ std::string shell_quote(const std::string& s) {
 
 int study_main(const std::vector<std::string>& args) {
   std::string file, out, only;
-  bool quick = false, quiet = false, report_only = false;
+  bool quick = false, quiet = false, report_only = false, force = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-o" || a == "--output") {
@@ -222,8 +222,10 @@ int study_main(const std::vector<std::string>& args) {
       quiet = true;
     } else if (a == "--report-only") {
       report_only = true;
+    } else if (a == "--force") {
+      force = true;
     } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "rotorlab: error: unknown option '%s'; valid: -o, --quick, --quiet, --only, --report-only\n%s",
+      std::fprintf(stderr, "rotorlab: error: unknown option '%s'; valid: -o, --quick, --quiet, --force, --only, --report-only\n%s",
                    a.c_str(), kStudyUsage);
       return 2;
     } else if (file.empty()) {
@@ -244,13 +246,26 @@ int study_main(const std::vector<std::string>& args) {
     std::fprintf(stderr, "rotorlab: error: no variant '%s'\n  hint: %s\n", only.c_str(), suggestion(only, n, "variants").c_str());
     return 2;
   }
+  // The study owns DIR: a non-empty one is refused unless --force, or unless it is asked to rerun
+  // one variant (--only) or only to rewrite the report (--report-only); its runs then replace
+  // their own earlier outputs.
+  {
+    std::error_code ec;
+    if (!force && only.empty() && !report_only && fs::is_directory(out, ec) && !fs::is_empty(out, ec)) {
+      std::fprintf(stderr,
+                   "rotorlab: error: output directory '%s' is not empty; choose a new -o DIR, or pass --force "
+                   "to replace an earlier study's outputs there\n",
+                   out.c_str());
+      return 2;
+    }
+  }
   fs::create_directories(out);
   bool failed = false;
   if (!report_only) {
     for (std::size_t k = 0; k < s.variants.size(); ++k) {
       Variant& v = s.variants[k];
       if (!only.empty() && v.name != only) continue;
-      std::vector<std::string> run{"run", v.file, "-o", (fs::path(out) / v.name).string()};
+      std::vector<std::string> run{"run", v.file, "-o", (fs::path(out) / v.name).string(), "--force"};
       for (const auto& x : v.sets) run.push_back("--set"), run.push_back(x);
       if (quick) {
         for (const auto& x : s.quick_sets) run.push_back("--set"), run.push_back(x);
