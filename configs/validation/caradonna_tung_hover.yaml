@@ -27,6 +27,10 @@ wake:
   # rotor in uniform-inflow momentum theory (Leishman, Principles of Helicopter Aerodynamics, 2nd
   # ed., §2.9 and §3.3). With kappa = 1 the untwisted blade over-predicts C_T by ~25 %.
   induced_power_factor: 1.15
+fitted:
+  wake.induced_power_factor:
+    experiment: Caradonna & Tung 1981 (NASA TM-81232), C_T at 8 deg
+    note: 1.15 kept after 1.0 gave +25 % on this case
 trim:
   type: fixed_controls
 time:

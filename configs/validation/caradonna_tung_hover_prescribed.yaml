@@ -18,6 +18,18 @@ wake:
   # the near lattice's open trailed legs carry the inboard trailed vorticity for 30 deg; a
   # concentrated root vortex at r0 = 0.167R would over-predict the inboard downwash (docs).
   root_vortex: false
+# Chosen on the experiment this case is checked against (docs/validation.md): a fit, not a
+# prediction; summary.json lists them under "fitted".
+fitted:
+  wake.contraction:
+    experiment: Caradonna & Tung 1981 (NASA TM-81232), fig. 9 tip-vortex radius
+    note: the correlations' 0.78 replaced by the measured 0.878
+  wake.root_vortex:
+    experiment: Caradonna & Tung 1981 (NASA TM-81232), sectional C_l at 8 deg
+    note: with the root vortex C_l(0.5R) falls outside the test band
+  wake.hover_model:
+    experiment: Caradonna & Tung 1981 (NASA TM-81232), C_T at 8 deg
+    note: kocurek_tangler kept over the default landgrebe on this case
 time:
   revolutions: 8
   steps_per_rev: 72

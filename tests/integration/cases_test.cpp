@@ -165,6 +165,14 @@ TEST(Provenance, OnlyQuickSelectsTheQuickResolution) {
   const std::string s = read_file(quick + "/summary.json");
   EXPECT_NE(s.find("\"command\": \"rotorlab run " + pw + " -o " + quick + " --quiet --quick\""), std::string::npos) << s;
   EXPECT_NE(s.find("\"source_revision\": \""), std::string::npos);
+  // what was applied on top of the files, the parameters chosen on the experiment, and the
+  // averaging window's own step count (1 revolution of 72 steps), not the run's
+  EXPECT_NE(s.find("\"overrides\": [\n      \"time.revolutions=5\"\n    ]"), std::string::npos) << s;
+  EXPECT_NE(s.find("\"wake.contraction\": {\n      \"value\": \"0.878\",\n      \"experiment\": \"Caradonna & Tung "
+                   "1981 (NASA TM-81232), fig. 9 tip-vortex radius\""),
+            std::string::npos) << s;
+  EXPECT_EQ(summary_value(plain, "averaging", "steps"), 72.0);
+  EXPECT_EQ(summary_value(plain, "run", "steps"), 8.0 * 72.0);
 }
 
 // Order-free coupling: the kernel gives every lifting surface its onset from the same state

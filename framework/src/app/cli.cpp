@@ -150,6 +150,7 @@ std::string claim_output_dir(const std::string& dir, bool force) {
 /// Loads a case (extends, quick overrides, --set), loads its plugins and validates it.
 CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& services) {
   ConfigNode root = load_case(a.file);
+  std::vector<std::string> applied;
   if (a.quick) {
     if (const ConfigNode* q = root.find("quick"); q && q->is_map()) {
       std::vector<std::string> sets;
@@ -162,6 +163,7 @@ CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& ser
         sets.push_back(e.key + "=" + v.to_yaml());
       }
       apply_overrides(root, sets);
+      applied = sets;
     }
   }
   apply_overrides(root, a.sets);
@@ -183,7 +185,12 @@ CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& ser
     }
     if (!d.empty()) throw ConfigError(d);
   }
-  return build_case(root, a.file, host, services);
+  CaseConfig cfg = build_case(root, a.file, host, services);
+  applied.insert(applied.end(), a.sets.begin(), a.sets.end());
+  for (auto& o : applied)
+    while (!o.empty() && o.back() == '\n') o.pop_back();
+  cfg.overrides = std::move(applied);
+  return cfg;
 }
 
 namespace {

@@ -104,7 +104,7 @@ std::string number_text(double v) {
 
 const std::vector<std::string> kTopKeys{"name", "description", "plugins", "flight", "reference",
                                         "rotors", "blade", "wake", "trim", "bodies", "vehicle",
-                                        "time", "output", "quick"};
+                                        "time", "output", "quick", "fitted"};
 
 ConfigNode empty_map(const SourceLocation& loc) {
   ConfigNode n;
@@ -339,6 +339,47 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
                       " m/s, in-plane flight speed " + num(vin) + " m/s, axial " + num(std::abs(vn)) +
                       " m/s, speed of sound " + num(a) + " m/s); the blade and wake models are subsonic",
                   "lower the rotational speed or the flight speed");
+      }
+    }
+  }
+
+  // fitted: {dotted.key: {experiment: ..., note: ...}}: each key must name a value of the case
+  if (const ConfigNode* f = root.find("fitted")) {
+    if (!f->is_map()) {
+      b.error(f->loc, "fitted", "expected a block of key: {experiment: ..., note: ...}",
+              "e.g. fitted: {wake.contraction: {experiment: Caradonna & Tung 1981}}");
+    } else {
+      for (const auto& e : f->map) {
+        const ConfigNode* target = &root;
+        std::size_t from = 0;
+        while (target && from <= e.key.size()) {
+          const std::size_t dot = e.key.find('.', from);
+          const std::string part = e.key.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+          target = target->is_map() ? target->find(part) : nullptr;
+          if (dot == std::string::npos) break;
+          from = dot + 1;
+        }
+        if (!target || e.key.rfind("fitted", 0) == 0) {
+          // An entry inherited through extends: whose key the case removed (remove:, or another
+          // wake type) no longer applies; in the case's own file it is a mistake.
+          std::error_code ec;
+          if (e.key_loc.file != file && !std::filesystem::equivalent(e.key_loc.file, file, ec)) continue;
+          b.error(e.key_loc, "fitted." + e.key, "no such key in the case", "name a value of the composed case, e.g. wake.contraction");
+          continue;
+        }
+        const ConfigNode* exp = e.value.is_map() ? e.value.find("experiment") : nullptr;
+        if (!exp || !exp->is_scalar() || exp->scalar.empty()) {
+          b.error(e.value.loc, "fitted." + e.key, "needs experiment: the experiment the value was chosen on",
+                  "e.g. {experiment: Caradonna & Tung 1981 (NASA TM-81232), note: C_T at 8 deg}");
+          continue;
+        }
+        for (const auto& k : e.value.map)
+          if (k.key != "experiment" && k.key != "note")
+            b.error(k.key_loc, "fitted." + e.key + "." + k.key, "unknown key", "valid keys: experiment, note");
+        const ConfigNode* note = e.value.find("note");
+        std::string value = target->is_scalar() ? target->scalar : target->to_yaml();
+        while (!value.empty() && value.back() == '\n') value.pop_back();
+        c.fitted.push_back({e.key, value, exp->scalar, note && note->is_scalar() ? note->scalar : ""});
       }
     }
   }

@@ -51,8 +51,19 @@ struct TimeConfig {
   double dt = 0.0;     ///< wake step [s]
 };
 
+/// A parameter chosen on an experiment (the case's `fitted:` block): a result that depends on it
+/// is a fit to that experiment, not a prediction of it (docs/validation.md).
+struct FittedParam {
+  std::string key;         ///< dotted path in the case, e.g. "wake.contraction"
+  std::string value;       ///< its value in the composed case (YAML text)
+  std::string experiment;  ///< the experiment it was chosen on
+  std::string note;        ///< how (may be empty)
+};
+
 struct CaseConfig {
   std::string file;
+  std::vector<FittedParam> fitted;      ///< the `fitted:` block, in order
+  std::vector<std::string> overrides;   ///< path=value applied on top of the files (quick: block, then --set)
   std::string name;
   ConfigNode root;     ///< composed document (written as config.yaml with each run)
   FlightCondition flight;

@@ -64,6 +64,19 @@ void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHo
   j.begin_object("run");
   j.value("quick", run.quick);
   j.value("command", run.command);
+  j.value("steps", r.steps);
+  j.begin_array("overrides");  // path=value applied on top of the case files: quick: block, then --set
+  for (const auto& o : cfg.overrides) j.value("", o);
+  j.end_array();
+  j.end_object();
+  j.begin_object("fitted");  // parameters chosen on an experiment (the case's fitted: block)
+  for (const FittedParam& f : cfg.fitted) {
+    j.begin_object(f.key);
+    j.value("value", f.value);
+    j.value("experiment", f.experiment);
+    if (!f.note.empty()) j.value("note", f.note);
+    j.end_object();
+  }
   j.end_object();
   j.begin_object("plugins");
   auto plug = [&](const std::string& key, const PluginBlock& b) {
@@ -81,7 +94,7 @@ void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHo
   j.end_object();
   j.begin_object("averaging");
   j.value("revolutions", static_cast<long>(cfg.time.average_revs));
-  j.value("steps", r.steps);
+  j.value("steps", r.averaged_steps);
   j.end_object();
   j.begin_object("basis");
   j.value("density", cfg.basis.density);

@@ -491,6 +491,7 @@ RunResult Simulation::run() {
   if (s.trim) res.trim = s.trim->status();
   assess_result(s.cfg, s.setups, res);
   res.steps = N;
+  res.averaged_steps = s.n_avg;
   res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

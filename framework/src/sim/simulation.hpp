@@ -60,7 +60,8 @@ struct RunResult {
   ControlSet controls;
   TrimStatus trim;
   std::vector<BladeSolveStats> blade_solves;  ///< one per rotor
-  long steps = 0;
+  long steps = 0;           ///< wake steps run
+  long averaged_steps = 0;  ///< of which in the averaging window
   double wall_time = 0.0;
   WakeDiagnostics wake;  ///< the wake model's end-of-run diagnostics
   /// Wall time per phase of the time step [s]: blades (kinematics, onset, solve, release over the
