@@ -11,7 +11,6 @@ flight:
 wake:
   type: prescribed_wake
   revolutions: 3
-  start_age_deg: 0        # blade_element sheds nothing: the filaments start at the blade
   resolution_deg: 10
 remove: [wake.coaxial, wake.induced_power_factor]
 blade:

@@ -2,8 +2,8 @@
 # (issue 5). Measured C_T = 0.00459 (shared/data/README.md §1.2), sectional C_L in
 # shared/data/caradonna_tung_1981_sectional_CL_theta8.csv.
 # The blade's near lattice (30 deg of wake age, open end) carries the near wake; the prescribed tip
-# and root filaments start where it ends (wake.start_age_deg = blade.near_wake_deg), so that no
-# vorticity is counted twice (docs/prescribed_wake.md). 5 and 12 deg: --set rotors.rotor.collective_deg=5.
+# and root filaments start where it ends (the kernel passes the blade's near_wake_deg to the wake),
+# so that no vorticity is counted twice (docs/prescribed_wake.md). 5 and 12 deg: --set rotors.rotor.collective_deg=5.
 extends: caradonna_tung_hover_weissinger_l.yaml
 remove: [wake.induced_power_factor]
 name: caradonna_tung_hover_8deg_prescribed
@@ -11,7 +11,6 @@ wake:
   type: prescribed_wake
   hover_model: kocurek_tangler
   revolutions: 6
-  start_age_deg: 30
   # C&T fig. 9: the measured tip vortex contracts to r/R = 0.878, not to the correlations' 0.78
   # (shared/data/README.md §1.4); the descent is Kocurek-Tangler's.
   contraction: 0.878

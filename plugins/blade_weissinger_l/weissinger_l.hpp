@@ -52,6 +52,7 @@ class WeissingerL final : public rotorlab::LiftingSurface {
     return lattice_ ? lattice_->pose().colloc : no_points_;
   }
   void solve(const rotorlab::SubStep& s, rotorlab::PointsIn onset, rotorlab::BladeSolution& out) override;
+  rotorlab::NearWake near_wake() const override { return {near_wake_, closure_ == rotorlab::wl::Closure::Closed}; }
   void release(rotorlab::VortexElements& out) override {
     if (lattice_) lattice_->release(out);
   }

@@ -41,6 +41,30 @@ TEST(CaradonnaTungPrescribed, Theta8ThrustAndSectionalLift) {
 
 // 5° and 12°: the same case gives C_T within 10 % of the measured 0.00213 and 0.00796 (1250 rpm,
 // shared/data/caradonna_tung_1981_CT.csv).
+// The filaments begin where the blade model's near lattice ends: the kernel passes the lattice's
+// extent (here 45° instead of the case's 30°) to the wake, so the youngest node of every filament
+// in the written paths is 45° old. One revolution suffices for the geometry.
+TEST(CaradonnaTungPrescribed, FilamentsStartWhereTheNearLatticeEnds) {
+  const RunOutput r = run_case(kCase, {"blade.near_wake_deg=45", "time.revolutions=1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(r.dir + "/wake/tip_vortex_paths.csv");
+  std::string line;
+  std::getline(in, line);  // comment
+  std::getline(in, line);  // header
+  ASSERT_EQ(line.rfind("rotor,blade,filament,age_deg,", 0), 0u) << line;
+  double youngest = 1e9;
+  long rows = 0;
+  while (std::getline(in, line)) {
+    std::istringstream is(line);
+    std::string f;
+    for (int k = 0; k < 4; ++k) std::getline(is, f, ',');
+    youngest = std::min(youngest, std::stod(f));
+    ++rows;
+  }
+  EXPECT_GT(rows, 100);
+  EXPECT_NEAR(youngest, 45.0, 1e-9);
+}
+
 TEST(CaradonnaTungPrescribed, Theta5And12Thrust) {
   for (const auto& [theta, measured] : std::vector<std::pair<int, double>>{{5, 0.00213}, {12, 0.00796}}) {
     const RunOutput r = run_case(kCase, {"rotors.rotor.collective_deg=" + std::to_string(theta)});

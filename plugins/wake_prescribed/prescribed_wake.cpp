@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 using namespace rotorlab;
 
@@ -15,8 +16,11 @@ ParamSchema PrescribedWake::schema() {
                 "feels another.");
   s.optional<double>("revolutions", 6.0, "Wake length: oldest wake age kept, in rotor revolutions", "rev")
       .positive();
-  s.optional<double>("start_age_deg", 0.0, "Wake age where the filaments begin: 0 for blade_element, "
-                     "the blade's near_wake_deg for weissinger_l", "deg").range(0.0, 360.0);
+  s.optional_nodefault<double>("start_age_deg",
+                               "Wake age where the filaments begin; derived from each rotor's blade model (0 for "
+                               "blade_element, its near_wake_deg for weissinger_l); when given it must equal that",
+                               "deg")
+      .range(0.0, 360.0);
   s.optional<double>("resolution_deg", 0.0, "Wake-age step between filament nodes (0 = the azimuth "
                      "of one wake step)", "deg").range(0.0, 30.0);
   s.optional<std::string>("geometry", "auto", "auto (hover correlation when |V|/(OmegaR) < "
@@ -61,8 +65,8 @@ ParamSchema PrescribedWake::schema() {
 
 PrescribedWake::PrescribedWake(const Params& p, const Services& s)
     : services_(&s),
+      params_(p),
       revolutions_(p.get<double>("revolutions")),
-      start_age_(p.get<double>("start_age_deg")),
       resolution_(p.get<double>("resolution_deg")),
       geometry_(p.get<std::string>("geometry")),
       strength_(p.get<std::string>("strength")),
@@ -82,7 +86,7 @@ PrescribedWake::PrescribedWake(const Params& p, const Services& s)
       summation_(p.get<std::string>("summation")),
       fast_tolerance_(p.get<double>("fast_tolerance")),
       fast_min_segments_(p.get<int>("fast_min_segments")) {
-  if (start_age_ >= 2.0 * kPi * revolutions_)
+  if (p.has("start_age_deg") && p.get<double>("start_age_deg") >= 2.0 * kPi * revolutions_)
     p.fail("start_age_deg", "must be smaller than the wake length (revolutions · 360°)");
 }
 
@@ -93,6 +97,18 @@ void PrescribedWake::initialize(const Scene& scene) {
     const RotorSetup& a = *scene.rotors[i].setup;
     rotors_[i].group = static_cast<int>(i);
     rotors_[i].period = 2.0 * kPi / a.omega;
+    rotors_[i].start_age = a.near_wake.extent;
+    if (params_.has("start_age_deg") &&
+        std::abs(params_.get<double>("start_age_deg") - a.near_wake.extent) > 1e-9 * (1.0 + a.near_wake.extent)) {
+      char m[300];
+      std::snprintf(m, sizeof m,
+                    "start_age_deg = %.6g but rotor '%s' has a blade model whose near wake ends at %.6g deg; the "
+                    "filaments must begin there (a gap or an overlap would lose or double vorticity)",
+                    rad2deg(params_.get<double>("start_age_deg")), a.name.c_str(), rad2deg(a.near_wake.extent));
+      params_.fail("start_age_deg", m, "remove start_age_deg: it is derived from the blade model");
+    }
+    if (rotors_[i].start_age >= 2.0 * kPi * revolutions_)
+      params_.fail("revolutions", "the wake of rotor '" + a.name + "' must be longer than its blade model's near wake");
     for (std::size_t j = 0; j < i; ++j) {
       const RotorSetup& b = *scene.rotors[j].setup;
       if (combined_ && on_one_shaft_axis(a.hub, a.e3, b.hub, b.e3, b.radius)) {
@@ -131,14 +147,7 @@ double PrescribedWake::strength_at(const RotorWake& w, int slot, double time) co
   return (1.0 - t) * a.gamma[bi] + t * b.gamma[bi];
 }
 
-void PrescribedWake::advance(const Step& step, const Scene& scene, const VortexElements& released) {
-  if (!warned_release_ && released.size() > 0 && start_age_ == 0.0) {
-    services_->log(LogLevel::Warning,
-                   "prescribed_wake: the blade model releases vorticity (a near-wake lattice, e.g. "
-                   "weissinger_l); set wake.start_age_deg to its near_wake_deg so that the prescribed "
-                   "filaments begin where the lattice ends");
-    warned_release_ = true;
-  }
+void PrescribedWake::advance(const Step& step, const Scene& scene, const VortexElements& /*released: the filaments stand for them*/) {
   const std::size_t n = rotors_.size();
   // thrust (own basis), relaxed, and the coaxial group sums for the helix mean inflow
   for (std::size_t i = 0; i < n; ++i) {
@@ -232,7 +241,7 @@ void PrescribedWake::build_filaments(const Scene& scene, double t_ref) {
     double dz = resolution_ > 0 ? resolution_ : omega * dt_step;
     if (!(dz > 0)) dz = deg2rad(5.0);
     const double zmax = 2.0 * kPi * revolutions_;
-    const int K = std::max(1, static_cast<int>(std::ceil((zmax - start_age_) / dz - 1e-9)));
+    const int K = std::max(1, static_cast<int>(std::ceil((zmax - w.start_age) / dz - 1e-9)));
     pw::HoverCoefficients hc = pw::hover_coefficients(
         hover_model_, w.ct, su.solidity(), su.blades, rad2deg(su.twist));
     hc.A = contraction_;
@@ -257,7 +266,7 @@ void PrescribedWake::build_filaments(const Scene& scene, double t_ref) {
         f.core.resize(K);
         const double r_start = w.slot_r[q];
         for (int k = 0; k <= K; ++k) {
-          const double z = std::min(start_age_ + k * dz, zmax);
+          const double z = std::min(w.start_age + k * dz, zmax);
           const double az = psi_b - z;
           const Vec3 dir = std::cos(az) * e1 + std::sin(az) * e2;
           Vec3 x;

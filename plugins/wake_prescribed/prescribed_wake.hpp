@@ -23,11 +23,11 @@
 // points along s r̂ (s the rotor sense), so the tip segment younger → older age carries +s Γ_v.
 // Core: Vatistas n = 2 with Squire / Bhagwat–Leishman growth with age (wake_geometry.hpp).
 //
-// Blade models. With blade_element (sheds nothing) use start_age_deg: 0. With weissinger_l the
-// blade's near lattice is already a velocity source (bound vortices + the rings of the last
-// near_wake_deg of azimuth, with `near_wake_closure: open`); set start_age_deg equal to its
-// near_wake_deg, so that the prescribed tip and root filaments continue where the lattice's
-// trailed legs end and no vorticity is counted twice (docs/prescribed_wake.md). The lattice's
+// Blade models. The filaments of each rotor begin at the wake age where its blade model's near
+// lattice ends (RotorSetup::near_wake, set by the kernel: 0 for blade_element, near_wake_deg for
+// weissinger_l, whose lattice must then be open, `near_wake_closure: open`), so that they continue
+// the lattice's trailed legs and no vorticity is counted twice or lost (docs/prescribed_wake.md).
+// start_age_deg, when given, must equal that extent for every rotor. The lattice's
 // released rings are ignored (their vorticity is represented by the prescribed filaments).
 // Geometry is placed for the azimuth at the END of the next wake step, i.e. aligned with the last
 // blade sub-step whose solution the kernel reports as loads.
@@ -58,6 +58,8 @@ class PrescribedWake final : public rotorlab::WakeModel {
   bool batch_evaluation() const override { return true; }
   /// Every blade trails its own tip vortex filament (blade models must not add tip loss).
   bool resolves_tip_vortices() const override { return true; }
+  /// The filaments start where a blade model's near lattice ends; its shed side must be open.
+  Closure required_closure() const override { return Closure::kOpen; }
   void write_output(const std::string& dir, const rotorlab::Scene& scene) const override;
 
   /// One filament polyline (exposed for tests and output).
@@ -85,6 +87,7 @@ class PrescribedWake final : public rotorlab::WakeModel {
   struct RotorWake {
     int group = 0;
     double ct = 0.0, lambda_i = 0.0, period = 1.0;
+    double start_age = 0.0;  ///< wake age where the filaments begin: the blade's near-wake extent [rad]
     bool have_ct = false, hover = true;
     std::deque<History> history;  ///< newest first
     std::vector<double> slot_r;   ///< start radius of each filament slot of a blade [m]
@@ -94,7 +97,8 @@ class PrescribedWake final : public rotorlab::WakeModel {
   void build_filaments(const rotorlab::Scene& scene, double t_ref);
 
   const rotorlab::Services* services_ = nullptr;
-  double revolutions_ = 6.0, start_age_ = 0.0, resolution_ = 0.0;
+  rotorlab::Params params_;  ///< for cross-checks against the rotors in initialize
+  double revolutions_ = 6.0, resolution_ = 0.0;
   std::string geometry_ = "auto", strength_ = "peak", startup_ = "developed";
   rotorlab::pw::HoverModel hover_model_ = rotorlab::pw::HoverModel::Landgrebe;
   double contraction_ = 0.78, hover_mu_ = 0.02, factor_ = 1.0, relaxation_ = 0.5, strength_relaxation_ = 0.3;
@@ -103,7 +107,6 @@ class PrescribedWake final : public rotorlab::WakeModel {
   std::string summation_ = "auto";
   double fast_tolerance_ = 1e-4;
   long fast_min_segments_ = 4000;
-  bool warned_release_ = false;
 
   std::vector<RotorWake> rotors_;
   std::vector<Filament> filaments_;

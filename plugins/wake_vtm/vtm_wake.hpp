@@ -58,6 +58,8 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   bool batch_evaluation() const override { return true; }
   bool resolves_tip_vortices() const override { return true; }
   bool takes_released() const override { return true; }
+  /// The released rows become cells: a blade's near lattice must keep each row's shed side.
+  Closure required_closure() const override { return Closure::kClosed; }
   void write_output(const std::string& dir, const rotorlab::Scene& scene) const override;
   /// Levels, cell sizes and counts per level, Σ ω h³ kept, deleted far away and removed in bodies.
   void diagnostics(rotorlab::WakeDiagnostics& out) const override;

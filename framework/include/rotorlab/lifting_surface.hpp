@@ -27,6 +27,10 @@ class ROTORLAB_VISIBLE LiftingSurface : public VelocitySource {
   virtual void solve(const SubStep& s, PointsIn onset, BladeSolution& out) = 0;
   /// Appends vorticity leaving the surface since the last call (empty for strip theory).
   virtual void release(VortexElements& out) {}
+  /// The near wake this surface keeps (valid after initialize); none for strip theory. The kernel
+  /// copies it into RotorSetup::near_wake for the wake model and refuses a closure the wake model
+  /// cannot continue (WakeModel::required_closure).
+  virtual NearWake near_wake() const { return {}; }
   /// Default: a strip-theory surface induces nothing on others.
   void add_induced_velocity(PointsIn, PointsOut) const override {}
 };

@@ -25,6 +25,14 @@
 
 namespace rotorlab {
 
+/// The near wake a blade model keeps as its own vorticity (LiftingSurface::near_wake): the wake age
+/// it covers and how its oldest row ends. A wake model continues from there: its vorticity begins
+/// at age `extent` behind each blade, so that no element is counted twice or lost.
+struct NearWake {
+  double extent = 0.0;  ///< wake age covered [rad of rotor azimuth]; 0: the blade model keeps none
+  bool closed = false;  ///< true: the oldest row keeps its shed side (a closed ring lattice)
+};
+
 /// Fixed description of one rotor, built by the kernel from the `rotors.<name>` YAML block.
 struct ROTORLAB_API RotorSetup {
   std::string name;          ///< YAML key, e.g. "upper"
@@ -45,6 +53,7 @@ struct ROTORLAB_API RotorSetup {
   std::vector<std::vector<double>> twist_table;  ///< optional rows [r/R, θ_tw rad]; overrides twist
   std::shared_ptr<const AirfoilTable> airfoil;   ///< section table (the whole span)
   bool wake_resolves_tip_vortices = false;        ///< set by the kernel from WakeModel::resolves_tip_vortices()
+  NearWake near_wake;  ///< set by the kernel from the blade model's LiftingSurface::near_wake(), before WakeModel::initialize
 
   Vec3 e2() const { return sense * e3.cross(e1); }   ///< ψ = 90° direction
   Vec3 omega_vector() const { return sense * omega * e3; }  ///< Ω⃗ [rad/s]

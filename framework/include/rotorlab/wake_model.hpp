@@ -37,6 +37,12 @@ class ROTORLAB_VISIBLE WakeModel : public VelocitySource {
   /// advance() it hands them over and stops counting them. false: the wake represents the vorticity
   /// behind the near lattice its own way (prescribed filaments from the start age) or not at all.
   virtual bool takes_released() const { return false; }
+  /// How a blade model's near lattice must end for this wake to continue it (RotorSetup::near_wake):
+  /// kOpen when the wake starts its own trailed filaments at the lattice's end (prescribed wake: a
+  /// kept shed side would be a spurious spanwise vortex), kClosed when it takes the released rows
+  /// (VTM: an open end would drop each row's last shed vortex), kAny when it ignores them.
+  enum class Closure { kAny, kOpen, kClosed };
+  virtual Closure required_closure() const { return Closure::kAny; }
   /// Writes model-specific output files (geometry, fields) into `dir` (the run's wake/ folder);
   /// called at the end.
   virtual void write_output(const std::string& dir, const Scene& scene) const {}

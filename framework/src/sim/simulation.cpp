@@ -140,6 +140,19 @@ struct Simulation::Impl {
     for (std::size_t i = 0; i < cfg.rotors.size(); ++i) {
       surfaces.push_back(host.create<LiftingSurface>(*cfg.rotors[i].blade.entry, cfg.rotors[i].blade.params, services));
       surfaces.back()->initialize(setups[i], cfg.flight);
+      setups[i].near_wake = surfaces.back()->near_wake();
+      if (wake && setups[i].near_wake.extent > 0.0) {
+        const WakeModel::Closure need = wake->required_closure();
+        const bool closed = setups[i].near_wake.closed;
+        if ((need == WakeModel::Closure::kOpen && closed) || (need == WakeModel::Closure::kClosed && !closed))
+          cfg.rotors[i].blade.params.fail(
+              "near_wake_closure",
+              std::string("the ") + cfg.wake.entry->type + " wake needs the near lattice " +
+                  (closed ? "open (it starts its own filaments where the lattice ends; a kept shed side "
+                            "would be a spurious spanwise vortex)"
+                          : "closed (it takes the released rows; an open end drops each row's last shed vortex)"),
+              std::string("set near_wake_closure: ") + (closed ? "open" : "closed"));
+      }
     }
     solutions.resize(setups.size());
     solve_stats.resize(setups.size());
