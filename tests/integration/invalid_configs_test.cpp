@@ -128,3 +128,13 @@ TEST(Outputs, ALinkedLoadsCsvIsReplacedNotWrittenThrough) {
   EXPECT_EQ(read_file((dir / "loads.csv").string()).rfind("step,time,psi_main_deg", 0), 0u);
   fs::remove_all(dir);
 }
+
+// A fitted: entry whose block the command line replaced no longer applies and is dropped (a model
+// swap with --set must not fail on the old model's fitted key); a typo in the file stays an error
+// (configs/invalid/fitted_unknown_key.yaml).
+TEST(Fitted, AnEntryWhoseBlockWasReplacedOnTheCommandLineIsDropped) {
+  const RunOutput r = run_rotorlab({"check", "configs/validation/caradonna_tung_hover.yaml", "--set",
+                                    "wake={type: uniform_inflow}"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("fitted"), std::string::npos) << r.err;
+}

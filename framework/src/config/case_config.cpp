@@ -351,19 +351,21 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
     } else {
       for (const auto& e : f->map) {
         const ConfigNode* target = &root;
+        bool replaced = false;  // a block on the path was replaced on the command line (--set)
         std::size_t from = 0;
         while (target && from <= e.key.size()) {
           const std::size_t dot = e.key.find('.', from);
           const std::string part = e.key.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
           target = target->is_map() ? target->find(part) : nullptr;
+          if (target && target->loc.file.rfind("<command line", 0) == 0) replaced = true;
           if (dot == std::string::npos) break;
           from = dot + 1;
         }
         if (!target || e.key.rfind("fitted", 0) == 0) {
           // An entry inherited through extends: whose key the case removed (remove:, or another
-          // wake type) no longer applies; in the case's own file it is a mistake.
+          // wake type), or whose block --set replaced, no longer applies; otherwise a mistake.
           std::error_code ec;
-          if (e.key_loc.file != file && !std::filesystem::equivalent(e.key_loc.file, file, ec)) continue;
+          if (replaced || (e.key_loc.file != file && !std::filesystem::equivalent(e.key_loc.file, file, ec))) continue;
           b.error(e.key_loc, "fitted." + e.key, "no such key in the case", "name a value of the composed case, e.g. wake.contraction");
           continue;
         }
