@@ -47,3 +47,20 @@ add_subdirectory(plugins)
 if(ROTORLAB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# The SDK (docs/writing_a_plugin.md): `cmake --install build --prefix P` installs bin/rotorlab, the
+# kernel library and public headers, the plugins (lib/rotorlab/plugins), the airfoil data, configs
+# and report tools (share/rotorlab), and the CMake package: find_package(rotorlab) gives
+# rotorlab::kernel and rotorlab_add_plugin().
+include(CMakePackageConfigHelpers)
+install(EXPORT rotorlabTargets NAMESPACE rotorlab:: DESTINATION lib/cmake/rotorlab)
+configure_package_config_file(cmake/rotorlabConfig.cmake.in ${PROJECT_BINARY_DIR}/rotorlabConfig.cmake
+  INSTALL_DESTINATION lib/cmake/rotorlab)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/rotorlabConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/rotorlabConfig.cmake ${PROJECT_BINARY_DIR}/rotorlabConfigVersion.cmake
+  cmake/RotorlabPlugin.cmake DESTINATION lib/cmake/rotorlab)
+install(DIRECTORY data/ DESTINATION share/rotorlab/data)
+install(DIRECTORY configs/ DESTINATION share/rotorlab/configs)
+install(DIRECTORY templates/ DESTINATION share/rotorlab/templates)
+install(FILES tools/study_report.py tools/study_analysis.py DESTINATION share/rotorlab/tools)

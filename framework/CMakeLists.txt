@@ -24,10 +24,17 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/src/study/study.cmake OPTIONAL)
 
 add_library(rotorlab_plugin_api INTERFACE)
 add_library(rotorlab::plugin_api ALIAS rotorlab_plugin_api)
-target_include_directories(rotorlab_plugin_api INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(rotorlab_plugin_api INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(rotorlab_plugin_api INTERFACE Boost::headers Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(rotorlab_plugin_api INTERFACE BOOST_DLL_USE_STD_FS
   ROTORLAB_VERSION_STRING="${PROJECT_VERSION}")
+# A plugin must match the kernel's build fingerprint, and -march sets Eigen's alignment in it: the
+# flag travels with the target, to in-tree plugins and through the installed package alike.
+if(ROTORLAB_NATIVE)
+  target_compile_options(rotorlab_plugin_api INTERFACE -march=native)
+endif()
+set_target_properties(rotorlab_plugin_api PROPERTIES EXPORT_NAME plugin_api)
 
 add_library(rotorlab_kernel SHARED ${ROTORLAB_KERNEL_SOURCES})
 add_library(rotorlab::kernel ALIAS rotorlab_kernel)
@@ -43,7 +50,10 @@ target_compile_definitions(rotorlab_kernel PRIVATE ROTORLAB_BUILDING_KERNEL
   ROTORLAB_SOURCE_REVISION="${ROTORLAB_SOURCE_REVISION}")
 target_include_directories(rotorlab_kernel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rotorlab_kernel PUBLIC rotorlab::plugin_api PRIVATE yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
-install(TARGETS rotorlab_kernel LIBRARY DESTINATION lib)
+set_target_properties(rotorlab_kernel PROPERTIES EXPORT_NAME kernel)
+install(TARGETS rotorlab_kernel rotorlab_plugin_api EXPORT rotorlabTargets
+  LIBRARY DESTINATION lib INCLUDES DESTINATION include)
+install(DIRECTORY include/rotorlab DESTINATION include)
 
 add_executable(rotorlab app/main.cpp)
 target_include_directories(rotorlab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

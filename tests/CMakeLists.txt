@@ -100,3 +100,9 @@ rotorlab_cli_test(cli_quick_plugin_path 2
 rotorlab_cli_test(cli_output_dir_not_empty 2
   "rotorlab: error: output directory 'tests/fixtures/cli' is not empty (it holds 'malformed.obj', 'malformed.stl', 'malformed_obj.yaml', 'malformed_stl.yaml', ...)"
   run ${ct} -o tests/fixtures/cli --quiet)
+
+# The SDK (issue 18): install, build templates/wake_plugin out of tree with find_package(rotorlab),
+# load it through ROTORLAB_PLUGIN_PATH, run a case against its closed form.
+add_test(NAME sdk_out_of_tree_plugin COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree_plugin.sh
+  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(sdk_out_of_tree_plugin PROPERTIES LABELS integration)

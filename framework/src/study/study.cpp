@@ -188,13 +188,16 @@ std::string manifest(const Study& s, const std::string& out, bool quick) {
   return j.str();
 }
 
+// The report tools: $ROTORLAB_TOOLS_DIR, else the source tree's tools/ the build came from, else an
+// installed <prefix>/share/rotorlab/tools beside the executable.
 std::string tools_dir() {
   if (const char* e = std::getenv("ROTORLAB_TOOLS_DIR")) return e;
+  std::error_code ec;
 #ifdef ROTORLAB_TOOLS_DIR
-  return ROTORLAB_TOOLS_DIR;
-#else
-  return "tools";
+  if (fs::is_directory(ROTORLAB_TOOLS_DIR, ec)) return ROTORLAB_TOOLS_DIR;
 #endif
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return (exe.parent_path().parent_path() / "share" / "rotorlab" / "tools").string();
 }
 
 std::string shell_quote(const std::string& s) {
