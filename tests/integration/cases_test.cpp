@@ -137,6 +137,18 @@ TEST(Outputs, ANonEmptyDirectoryNeedsForce) {
   EXPECT_EQ(read_file((d / "notes.txt").string()), "mine\n");
 }
 
+// The written config.yaml runs again from the output directory and gives the same result: its
+// relative paths (the airfoil table) are made absolute (it had failed: "cannot read file").
+TEST(Outputs, TheWrittenConfigRunsAgain) {
+  const RunOutput first = run_case(kCT, {"time.revolutions=2"});
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(read_file(first.dir + "/config.yaml").find("airfoil: " + kSrc + "/data/airfoils/naca0012.csv"),
+            std::string::npos);
+  const RunOutput again = run_case(first.dir + "/config.yaml");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(summary_value(again.dir, "rotor", "CT"), summary_value(first.dir, "rotor", "CT"));
+}
+
 // The environment never changes a result: CI=true does not apply a case's quick: block, only
 // --quick does, and summary.json says which it was and the command line. Caradonna–Tung with the
 // prescribed wake (quick: 5 revolutions instead of the case's): same number of averaged steps

@@ -138,3 +138,33 @@ TEST(Fitted, AnEntryWhoseBlockWasReplacedOnTheCommandLineIsDropped) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("fitted"), std::string::npos) << r.err;
 }
+
+// Every command answers --help with its usage on stdout and exit code 0 (they had treated it as an
+// unknown option or a file name).
+TEST(CommandLine, EveryCommandAnswersHelp) {
+  for (const std::string cmd : {"run", "check", "study", "plugins", "describe", "bench"}) {
+    testing::internal::CaptureStdout();
+    const int rc = rotorlab::cli_main({cmd, "--help"});
+    const std::string out = testing::internal::GetCapturedStdout();
+    EXPECT_EQ(rc, 0) << cmd;
+    EXPECT_EQ(out.rfind("usage: rotorlab " + cmd, 0), 0u) << cmd << ": " << out;
+  }
+}
+
+// --unset deletes a key of the composed case before the --set values, so a blade model can be
+// swapped without the old model's keys (blade.stations is blade_element's); an absent path is an
+// error naming it.
+TEST(CommandLine, UnsetDropsAKeyAndNamesAnAbsentOne) {
+  const std::string ct = "configs/validation/caradonna_tung_hover.yaml";
+  RunOutput r = run_rotorlab({"check", ct, "--set", "blade.type=weissinger_l"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("blade.stations: unknown key"), std::string::npos) << r.err;
+  r = run_rotorlab({"check", ct, "--set", "blade.type=weissinger_l", "--unset", "blade.stations"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = run_rotorlab({"check", ct, "--unset", "blade.statoins"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("<command line --unset #1>:1:1: error: blade.statoins: nothing to unset: the composed case "
+                       "has no such key"),
+            std::string::npos)
+      << r.err;
+}

@@ -37,15 +37,17 @@ namespace {
 const char* kUsage =
     "usage: rotorlab <command> [options]\n"
     "commands:\n"
-    "  run CASE -o DIR [--set path=value]... [--quick] [--quiet] [--force]   run a case\n"
-    "  check CASE [--set path=value]... [--quick]                   validate a case, run nothing\n"
+    "  run CASE -o DIR [--set path=value]... [--unset path]... [--quick] [--quiet] [--force]\n"
+    "                                                               run a case\n"
+    "  check CASE [--set path=value]... [--unset path]... [--quick] validate a case, run nothing\n"
     "  study STUDY -o DIR [--quick] [--quiet] [--force]             run variants and write a report\n"
     "  plugins                                                      list plugin types\n"
     "  describe TYPE|case [--markdown|--json]                       parameters of a type\n"
     "  describe --all [--markdown]                                  every type (docs/plugins.md)\n"
     "  bench velocity --n N [--distribution uniform|wake] [--tolerance T] --json\n"
     "  bench case CASE [--repeat N] [--set path=value]... [--quick] [--json]   time whole runs\n"
-    "  --version\n";
+    "  --version\n"
+    "`rotorlab COMMAND --help` prints a command's options.\n";
 
 class KernelServices final : public Services {
  public:
@@ -96,6 +98,9 @@ std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, Ca
       c.sets.push_back(a[i]);
     } else if (s.rfind("--set=", 0) == 0) {
       c.sets.push_back(s.substr(6));
+    } else if (s == "--unset") {
+      if (++i >= a.size()) return "--unset needs a path";
+      c.unsets.push_back(a[i]);
     } else if (s == "--quick") {
       c.quick = true;
     } else if (s == "--quiet") {
@@ -104,8 +109,8 @@ std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, Ca
       c.force = true;
     } else if (!s.empty() && s[0] == '-') {
       return "unknown option '" + s + "'" +
-             std::string(need_out ? "; valid options: -o, --set, --quick, --quiet, --force"
-                                  : "; valid options: --set, --quick");
+             std::string(need_out ? "; valid options: -o, --set, --unset, --quick, --quiet, --force, --help"
+                                  : "; valid options: --set, --unset, --quick, --help");
     } else if (c.file.empty()) {
       c.file = s;
     } else {
@@ -118,6 +123,20 @@ std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, Ca
 }
 
 }  // namespace
+
+// The composed case as config.yaml can run it again from the output directory: every relative
+// scalar that names a regular file beside the file it came from (airfoil, mesh_file, plugins
+// entries) becomes an absolute path.
+void rebase_paths(ConfigNode& n) {
+  if (n.is_scalar() && !n.scalar.empty() && fs::path(n.scalar).is_relative() &&
+      n.loc.file.rfind("<command line", 0) != 0 && !n.loc.file.empty()) {
+    std::error_code ec;
+    const fs::path p = fs::absolute(fs::path(n.loc.file).parent_path() / n.scalar, ec).lexically_normal();
+    if (!ec && fs::is_regular_file(p, ec)) n.scalar = p.string();
+  }
+  for (auto& c : n.seq) rebase_paths(c);
+  for (auto& e : n.map) rebase_paths(e.value);
+}
 
 const std::vector<std::string>& run_output_entries() {
   static const std::vector<std::string> e{"summary.json", "loads.csv", "config.yaml", "blade", "wake", "body"};
@@ -166,6 +185,8 @@ CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& ser
       applied = sets;
     }
   }
+  apply_unsets(root, a.unsets);
+  for (const auto& u : a.unsets) applied.push_back("unset " + u);
   apply_overrides(root, a.sets);
   if (const ConfigNode* pl = root.find("plugins"); pl && pl->is_seq()) {
     std::vector<Diagnostic> d;
@@ -231,8 +252,11 @@ int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& h
     return 2;
   }
   fs::remove(fs::path(a.out) / "summary.json", ec);  // never leave an old result behind
+  ConfigNode composed = cfg.root;
+  rebase_paths(composed);
   write_file_atomic((fs::path(a.out) / "config.yaml").string(),
-                    "# composed case " + a.file + " (extends and --set applied)\n" + cfg.root.to_yaml());
+                    "# composed case " + a.file + " (extends, quick: and --set applied; paths made absolute)\n" +
+                        composed.to_yaml());
   RunProvenance prov;
   prov.quick = a.quick;
   prov.command = "rotorlab";
@@ -390,12 +414,62 @@ int cmd_describe(const std::vector<std::string>& args, PluginHost& host) {
 
 }  // namespace
 
+// `rotorlab COMMAND --help`: the command's options, on stdout.
+const std::map<std::string, const char*>& command_help() {
+  static const std::map<std::string, const char*> h{
+      {"run",
+       "usage: rotorlab run CASE -o DIR [options]\n"
+       "Runs a case and writes loads.csv, blade/, wake/, body/, config.yaml and summary.json into DIR\n"
+       "(docs/output.md). Exit code 0 for a finished run (read summary.json's status), 1 for a failed\n"
+       "run, 2 for bad input (nothing written).\n"
+       "  -o, --output DIR     output directory; must not exist or be empty unless --force\n"
+       "  --set PATH=VALUE     override a value of the composed case (repeatable; a YAML value,\n"
+       "                       e.g. --set time.revolutions=4, --set 'wake={type: vtm}' replaces a block)\n"
+       "  --unset PATH         delete a key or block of the composed case (repeatable; before --set)\n"
+       "  --quick              apply the case's quick: block (a coarse resolution)\n"
+       "  --force              replace an earlier run's outputs in a non-empty DIR\n"
+       "  --quiet              no progress on stderr\n"},
+      {"check",
+       "usage: rotorlab check CASE [options]\n"
+       "Validates a case and builds every plugin object; runs nothing, writes nothing. Exit 0 or 2.\n"
+       "  --set PATH=VALUE     as for run\n"
+       "  --unset PATH         as for run\n"
+       "  --quick              apply the case's quick: block\n"},
+      {"study",
+       "usage: rotorlab study STUDY -o DIR [options]\n"
+       "Runs the variants of a study file into DIR/<variant> and writes DIR/report.md.\n"
+       "  -o, --output DIR     output directory; must not exist or be empty unless --force\n"
+       "  --quick              every variant at its quick resolution (and the study's quick sets)\n"
+       "  --force              replace an earlier study's outputs\n"
+       "  --only NAME          run one variant again, then rewrite the report\n"
+       "  --report-only        rewrite the report from the runs in DIR\n"
+       "  --quiet              no progress on stderr\n"},
+      {"plugins", "usage: rotorlab plugins\nLists every plugin type: kind, type, plugin, version, description.\n"},
+      {"describe",
+       "usage: rotorlab describe TYPE|case [--markdown|--json]\n"
+       "       rotorlab describe --all [--markdown]\n"
+       "Prints the parameters of a plugin type or of the kernel's case blocks (docs/plugins.md).\n"},
+      {"bench",
+       "usage: rotorlab bench velocity --n N [--distribution uniform|wake] [--tolerance T] [--repeat K] --json\n"
+       "       rotorlab bench case CASE [--repeat N] [--set PATH=VALUE]... [--quick] [--json]\n"
+       "Times the fast Biot-Savart summation, or whole runs with their phases (docs/performance.md).\n"}};
+  return h;
+}
+
 int cli_main(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
     std::fputs(kUsage, args.empty() ? stderr : stdout);
     return args.empty() ? 2 : 0;
   }
   const std::string& cmd = args[0];
+  if (std::find(args.begin() + 1, args.end(), "--help") != args.end() ||
+      std::find(args.begin() + 1, args.end(), "-h") != args.end()) {
+    const auto it = command_help().find(cmd);
+    if (it != command_help().end()) {
+      std::fputs(it->second, stdout);
+      return 0;
+    }
+  }
   // The host outlives the handlers below: an exception thrown by plugin code is destroyed at the
   // end of its handler, before the host unloads any library.
   PluginHost host;

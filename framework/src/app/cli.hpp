@@ -14,7 +14,8 @@ struct CaseConfig;
 /// A case named on the command line with its overrides.
 struct CaseArgs {
   std::string file, out;
-  std::vector<std::string> sets;  ///< --set path=value, in order
+  std::vector<std::string> sets;    ///< --set path=value, in order
+  std::vector<std::string> unsets;  ///< --unset path, applied before the --set values
   bool quick = false, quiet = false;
   bool force = false;  ///< --force: a non-empty output directory's earlier run outputs are replaced
 };

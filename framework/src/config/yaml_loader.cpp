@@ -168,6 +168,20 @@ ConfigNode load_case(const std::string& path) {
   return load_recursive(path, stack, SourceLocation{});
 }
 
+void apply_unsets(ConfigNode& root, const std::vector<std::string>& paths) {
+  std::vector<Diagnostic> diags;
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const SourceLocation loc{"<command line --unset #" + std::to_string(k + 1) + ">", 1, 1};
+    std::vector<std::string> parts = split_path(paths[k]);
+    ConfigNode* parent = &root;
+    for (std::size_t i = 0; parent && i + 1 < parts.size(); ++i) parent = parent->find(parts[i]);
+    if (parts.empty() || !parent || !parent->is_map() || !parent->erase(parts.back()))
+      diags.push_back(Diagnostic{loc, paths[k], "nothing to unset: the composed case has no such key",
+                                 "--unset takes a dotted path of the case, e.g. --unset blade.stations"});
+  }
+  if (!diags.empty()) throw ConfigError(diags);
+}
+
 void apply_overrides(ConfigNode& root, const std::vector<std::string>& sets) {
   std::vector<Diagnostic> diags;
   int index = 0;

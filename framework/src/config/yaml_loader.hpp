@@ -33,5 +33,7 @@ ROTORLAB_API ConfigNode read_yaml_file(const std::string& path);
 ROTORLAB_API ConfigNode load_case(const std::string& path);
 /// Applies "path=value" overrides; `arg_index` numbers them in messages.
 ROTORLAB_API void apply_overrides(ConfigNode& root, const std::vector<std::string>& sets);
+/// Deletes each dotted path (`--unset`) from `root`; ConfigError naming any path that is absent.
+ROTORLAB_API void apply_unsets(ConfigNode& root, const std::vector<std::string>& paths);
 
 }  // namespace rotorlab
