@@ -21,6 +21,7 @@ set(ROTORLAB_KERNEL_TESTS "")
 # Fast Biot–Savart summation (issue 4) keeps its own source list.
 include(${CMAKE_CURRENT_SOURCE_DIR}/src/velocity/velocity.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/src/study/study.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/src/sweep/sweep.cmake)
 
 add_library(rotorlab_plugin_api INTERFACE)
 add_library(rotorlab::plugin_api ALIAS rotorlab_plugin_api)
@@ -49,7 +50,8 @@ endif()
 target_compile_definitions(rotorlab_kernel PRIVATE ROTORLAB_BUILDING_KERNEL
   ROTORLAB_SOURCE_REVISION="${ROTORLAB_SOURCE_REVISION}")
 target_include_directories(rotorlab_kernel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(rotorlab_kernel PUBLIC rotorlab::plugin_api PRIVATE yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
+target_link_libraries(rotorlab_kernel PUBLIC rotorlab::plugin_api PRIVATE yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS}
+  ${ROTORLAB_KERNEL_PRIVATE_LIBS})
 set_target_properties(rotorlab_kernel PROPERTIES EXPORT_NAME kernel)
 install(TARGETS rotorlab_kernel rotorlab_plugin_api EXPORT rotorlabTargets
   LIBRARY DESTINATION lib INCLUDES DESTINATION include)

@@ -11,7 +11,7 @@ case "$mode" in run|test|build) ;; *) echo "usage: bash tools/bootstrap.sh run|t
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ROTORLAB_BUILD_DIR:-$root/build}
 
-packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev
+packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev nlohmann-json3-dev
           libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy)
 missing=()
 for p in "${packages[@]}"; do

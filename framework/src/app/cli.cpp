@@ -19,6 +19,7 @@
 #if __has_include("study/study.hpp")
 #include "study/study.hpp"
 #define ROTORLAB_HAVE_STUDY 1
+#include "sweep/sweep.hpp"
 #endif
 
 #include <algorithm>
@@ -41,6 +42,7 @@ const char* kUsage =
     "                                                               run a case\n"
     "  check CASE [--set path=value]... [--unset path]... [--quick] validate a case, run nothing\n"
     "  study STUDY -o DIR [--quick] [--quiet] [--force]             run variants and write a report\n"
+    "  sweep SWEEP -o DIR [-j N] [--quick] [--force] [--quiet]      one case at many points, one table\n"
     "  plugins                                                      list plugin types\n"
     "  describe TYPE|case [--markdown|--json]                       parameters of a type\n"
     "  describe --all [--markdown]                                  every type (docs/plugins.md)\n"
@@ -444,6 +446,16 @@ const std::map<std::string, const char*>& command_help() {
        "  --only NAME          run one variant again, then rewrite the report\n"
        "  --report-only        rewrite the report from the runs in DIR\n"
        "  --quiet              no progress on stderr\n"},
+      {"sweep",
+       "usage: rotorlab sweep SWEEP.yaml -o DIR [options]\n"
+       "Runs a case at every point of the swept parameters (docs/sweeps.md) into DIR/points/NNNN, writes\n"
+       "DIR/sweep.csv (one row per point: exit code, status, swept values, every number of its\n"
+       "summary.json) and the plot the sweep file asks for. Exit 0 when every point ran, 1 otherwise.\n"
+       "  -o, --output DIR     output directory; must not exist or be empty unless --force\n"
+       "  -j, --jobs N         points run at once (each with OMP_NUM_THREADS = threads / N)\n"
+       "  --quick              every point at the case's quick resolution\n"
+       "  --force              replace an earlier sweep's outputs\n"
+       "  --quiet              no progress on stderr\n"},
       {"plugins", "usage: rotorlab plugins\nLists every plugin type: kind, type, plugin, version, description.\n"},
       {"describe",
        "usage: rotorlab describe TYPE|case [--markdown|--json]\n"
@@ -492,6 +504,7 @@ int cli_main(const std::vector<std::string>& args) {
     }
 #ifdef ROTORLAB_HAVE_STUDY
     if (cmd == "study") return study_main(std::vector<std::string>(args.begin() + 1, args.end()));
+    if (cmd == "sweep") return sweep_main(std::vector<std::string>(args.begin() + 1, args.end()));
 #endif
   } catch (const ConfigError& e) {
     print_config_error(e);
@@ -504,7 +517,7 @@ int cli_main(const std::vector<std::string>& args) {
     return 1;
   }
   return usage_error("unknown command '" + cmd + "'; " +
-                     suggestion(cmd, {"run", "check", "study", "plugins", "describe", "bench"}, "valid commands"));
+                     suggestion(cmd, {"run", "check", "study", "sweep", "plugins", "describe", "bench"}, "valid commands"));
 }
 
 }  // namespace rotorlab

@@ -188,8 +188,17 @@ std::string manifest(const Study& s, const std::string& out, bool quick) {
   return j.str();
 }
 
+
+}  // namespace
+
 // The report tools: $ROTORLAB_TOOLS_DIR, else the source tree's tools/ the build came from, else an
 // installed <prefix>/share/rotorlab/tools beside the executable.
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 std::string tools_dir() {
   if (const char* e = std::getenv("ROTORLAB_TOOLS_DIR")) return e;
   std::error_code ec;
@@ -199,14 +208,6 @@ std::string tools_dir() {
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   return (exe.parent_path().parent_path() / "share" / "rotorlab" / "tools").string();
 }
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-}  // namespace
 
 int study_main(const std::vector<std::string>& args) {
   std::string file, out, only;

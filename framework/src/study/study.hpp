@@ -31,4 +31,11 @@ namespace rotorlab {
 /// Entry point of `rotorlab study ...` (args after the word `study`); returns the exit code.
 int study_main(const std::vector<std::string>& args);
 
+/// Where the report scripts are: $ROTORLAB_TOOLS_DIR, else the source tree's tools/ the build came
+/// from, else an installed <prefix>/share/rotorlab/tools beside the executable.
+std::string tools_dir();
+
+/// `s` quoted for /bin/sh (single quotes).
+std::string shell_quote(const std::string& s);
+
 }  // namespace rotorlab
