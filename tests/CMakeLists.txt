@@ -106,3 +106,22 @@ rotorlab_cli_test(cli_output_dir_not_empty 2
 add_test(NAME sdk_out_of_tree_plugin COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree_plugin.sh
   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(sdk_out_of_tree_plugin PROPERTIES LABELS integration)
+
+# Issue 19 audit (tools/reliability_audit.py) findings, each failing before its fix:
+# a write error no longer masked by the failed summary's own write error;
+add_test(NAME cli_write_error_not_masked COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.sh 1
+  "cannot write '${ROTORLAB_CLI_OUT}/efbig1/loads.csv': File too large, and the failed run's summary could not be written: cannot write '${ROTORLAB_CLI_OUT}/efbig1/summary.json': File too large"
+  /bin/bash -c "ulimit -f 1 && trap '' XFSZ && exec \"$0\" \"$@\""
+  $<TARGET_FILE:rotorlab> run ${ct} -o ${ROTORLAB_CLI_OUT}/efbig1 --quiet --force)
+# a file-size limit is a write error (exit 1), not SIGXFSZ (the shell's 153);
+add_test(NAME cli_file_size_limit_is_not_a_signal COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.sh 1
+  "cannot write '${ROTORLAB_CLI_OUT}/efbig0/config.yaml': File too large"
+  /bin/bash -c "ulimit -f 0 && exec \"$0\" \"$@\""
+  $<TARGET_FILE:rotorlab> run ${ct} -o ${ROTORLAB_CLI_OUT}/efbig0 --quiet --force)
+set_tests_properties(cli_write_error_not_masked cli_file_size_limit_is_not_a_signal PROPERTIES LABELS unit
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# a phase of 1e308 deg (nan azimuths, "ok") and an advance ratio of 566 (C_T 3952, "ok") are bad input.
+rotorlab_cli_test(cli_phase_out_of_range 2 "rotors.rotor.phase_deg: value 1e308 is out of range: must be in [-360, 360]"
+  check ${ct} --set rotors.rotor.phase_deg=1e308)
+rotorlab_cli_test(cli_advance_ratio_beyond_2 2 "error: rotors.rotor: advance ratio 566.4 (axial 0) is beyond 2"
+  check ${ct} --set flight.speed=339 --set rotors.rotor.rpm=5)

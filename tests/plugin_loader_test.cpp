@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <elf.h>
 #include <sys/stat.h>
 
 #include <cstdlib>
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 using namespace rotorlab;
 
@@ -120,6 +122,32 @@ TEST(PluginLoader, RefusesFilesThatAreNotLoadableLibraries) {
   std::ofstream(text) << "not a library, but long enough to hold an ELF header of sixty-four bytes\n";
   EXPECT_EQ(load_error(host, text.string()), "cannot load plugin library '" + text.string() + "': not an ELF shared library");
   EXPECT_EQ(load_error(host, d.string()), "cannot load plugin library '" + d.string() + "': not a regular file");
+  // a relocation that points outside the library (dlopen had written there: SIGSEGV)
+  const fs::path reloc = d / "libreloc.so";
+  fs::copy_file(kPlugins + "libwake_uniform_inflow.so", reloc);
+  {
+    std::fstream f(reloc, std::ios::in | std::ios::out | std::ios::binary);
+    Elf64_Ehdr eh{};
+    f.read(reinterpret_cast<char*>(&eh), sizeof eh);
+    std::vector<Elf64_Shdr> sh(eh.e_shnum);
+    f.seekg(static_cast<std::streamoff>(eh.e_shoff));
+    f.read(reinterpret_cast<char*>(sh.data()), static_cast<std::streamsize>(sh.size() * sizeof(Elf64_Shdr)));
+    bool patched = false;
+    for (const auto& x : sh)
+      if (x.sh_type == SHT_RELA && x.sh_size >= sizeof(Elf64_Rela) && !patched) {
+        Elf64_Rela r{};
+        f.seekg(static_cast<std::streamoff>(x.sh_offset));
+        f.read(reinterpret_cast<char*>(&r), sizeof r);
+        r.r_offset += std::uint64_t(1) << 40;
+        f.seekp(static_cast<std::streamoff>(x.sh_offset));
+        f.write(reinterpret_cast<const char*>(&r), sizeof r);
+        patched = true;
+      }
+    ASSERT_TRUE(patched);
+  }
+  const std::string er = load_error(host, reloc.string());
+  EXPECT_EQ(er.rfind("cannot load plugin library '" + reloc.string() + "': corrupt relocation: it would write at address ", 0), 0u)
+      << er;
   EXPECT_EQ(load_error(host, (d / "libnone.so").string()),
             "cannot load plugin library '" + (d / "libnone.so").string() + "': No such file or directory");
   EXPECT_TRUE(host.entries().empty());

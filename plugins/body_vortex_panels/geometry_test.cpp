@@ -163,6 +163,22 @@ TEST(MeshIo, MalformedMeshesReportFileAndLine) {
     EXPECT_EQ(e.diagnostics()[0].loc.line, 4);
   }
   EXPECT_THROW(read_mesh(temp_file("x.ply", "ply\n")), ConfigError);
+  // truncated ASCII STL (had been read as a mesh of the facets before the cut)
+  const std::string facet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  auto stl_error = [&](const std::string& name, const std::string& text) {
+    try {
+      read_mesh(temp_file(name, text));
+    } catch (const ConfigError& e) {
+      return std::to_string(e.diagnostics()[0].loc.line) + ": " + e.diagnostics()[0].message;
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(stl_error("cut1.stl", "solid x\n" + facet + "facet normal 0 0 1\n"),
+            "9: file ends inside a facet (truncated?)");
+  EXPECT_EQ(stl_error("cut2.stl", "solid x\n" + facet), "8: file ends without endsolid (truncated?)");
+  EXPECT_EQ(stl_error("cut3.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                                  "endloop\nfacet normal 0 0 1\n"),
+            "8: unexpected 'facet' in ASCII STL: expected endfacet before the next facet");
   // beyond 64 MiB (a sparse file): refused before it is read
   const std::string big = temp_file("big.stl", "solid x\n");
   std::filesystem::resize_file(big, (std::uintmax_t(64) << 20) + 1);

@@ -51,40 +51,59 @@ bool parse_doubles(std::istringstream& is, double* out, int n) {
   return true;
 }
 
+// Strict ASCII STL: solid, then facets of exactly "facet normal ... / outer loop / vertex ×3 /
+// endloop / endfacet", then endsolid. A file that stops anywhere else (a truncated file) is an
+// error at the line where it stops, not a mesh with the facets read so far.
 PanelMesh read_stl_ascii(const std::string& path, std::istream& in) {
   PanelMesh m;
   std::string line;
   int ln = 0, facet_line = 0;
   std::vector<int> loop;
-  bool in_loop = false;
+  enum class At { kSolid, kFacets, kFacet, kLoop, kLoopEnd, kEnd } at = At::kSolid;
   while (std::getline(in, line)) {
     ++ln;
     std::istringstream is(line);
     std::string w;
     if (!(is >> w)) continue;
-    if (w == "solid" || w == "endsolid") continue;
-    if (w == "facet") { facet_line = ln; loop.clear(); continue; }
-    if (w == "outer") { in_loop = true; continue; }
-    if (w == "vertex") {
-      if (!in_loop) fail(path, ln, "'vertex' outside an 'outer loop'");
+    auto expect = [&](bool ok, const char* what) {
+      if (!ok) fail(path, ln, "unexpected '" + w + "' in ASCII STL: expected " + what);
+    };
+    if (w == "solid") {
+      expect(at == At::kSolid, "the next facet keyword");
+      at = At::kFacets;
+    } else if (w == "facet") {
+      expect(at == At::kFacets, at == At::kSolid ? "solid" : "endfacet before the next facet");
+      facet_line = ln;
+      loop.clear();
+      at = At::kFacet;
+    } else if (w == "outer") {
+      expect(at == At::kFacet, "outer loop only after facet");
+      at = At::kLoop;
+    } else if (w == "vertex") {
+      if (at != At::kLoop) fail(path, ln, "'vertex' outside an 'outer loop'");
       double x[3];
       if (!parse_doubles(is, x, 3)) fail(path, ln, "'vertex' needs three finite numbers");
       loop.push_back(m.add_vertex(Vec3(x[0], x[1], x[2])));
-      continue;
-    }
-    if (w == "endloop") {
+    } else if (w == "endloop") {
+      expect(at == At::kLoop, "endloop only after an outer loop's vertices");
       if (loop.size() != 3)
-        fail(path, facet_line, "facet has " + std::to_string(loop.size()) +
-                                   " vertices; STL facets are triangles");
-      in_loop = false;
+        fail(path, facet_line, "facet has " + std::to_string(loop.size()) + " vertices; STL facets are triangles");
       m.add_panel(loop[0], loop[1], loop[2]);
-      continue;
+      at = At::kLoopEnd;
+    } else if (w == "endfacet") {
+      expect(at == At::kLoopEnd, "endfacet only after endloop");
+      at = At::kFacets;
+    } else if (w == "endsolid") {
+      expect(at == At::kFacets, "endsolid only between facets");
+      at = At::kEnd;
+    } else {
+      fail(path, ln, "unexpected keyword '" + w + "' in ASCII STL",
+           "expected solid, facet, outer loop, vertex, endloop, endfacet or endsolid");
     }
-    if (w == "endfacet") continue;
-    fail(path, ln, "unexpected keyword '" + w + "' in ASCII STL",
-         "expected solid, facet, outer loop, vertex, endloop, endfacet or endsolid");
   }
-  if (in_loop) fail(path, ln, "file ends inside a facet");
+  if (at != At::kEnd)
+    fail(path, ln, at == At::kFacets || at == At::kSolid ? "file ends without endsolid (truncated?)"
+                                                           : "file ends inside a facet (truncated?)");
   return m;
 }
 

@@ -148,6 +148,7 @@ AirfoilTable read_csv_airfoil(const std::string& path, std::istream& in) {
         fail(ln, header[static_cast<std::size_t>(ic)] + " = " + cols[static_cast<std::size_t>(ic)] +
                      " lies outside [-10, 10], beyond any section coefficient");
     const double mach = iM >= 0 ? v[static_cast<std::size_t>(iM)] : 0.0;
+    if (!(mach >= 0.0 && mach < 1.0)) fail(ln, "mach = " + cols[static_cast<std::size_t>(iM)] + " must lie in [0, 1)");
     auto& p = polars[mach];
     p.mach = mach;
     const double a = deg2rad(v[static_cast<std::size_t>(ia)]);

@@ -120,6 +120,9 @@ TEST(AirfoilTable, RejectsCoefficientsBeyondTen) {
             "4: cl = 1e300 lies outside [-10, 10], beyond any section coefficient");
   EXPECT_EQ(table_error("rl_cd_huge.csv", head + "0,0.1,10.5,0\n" + tail),
             "4: cd = 10.5 lies outside [-10, 10], beyond any section coefficient");
+  EXPECT_EQ(table_error("rl_mach_huge.csv", "mach,alpha_deg,cl,cd\n1e300,-180,0,0.02\n"),
+            "2: mach = 1e300 must lie in [0, 1)");
+  EXPECT_EQ(table_error("rl_mach_neg.csv", "mach,alpha_deg,cl,cd\n-1,-180,0,0.02\n"), "2: mach = -1 must lie in [0, 1)");
   EXPECT_EQ(table_error("rl_cm_huge.csv", head + "0,0.1,0.01,-11\n" + tail),
             "4: cm = -11 lies outside [-10, 10], beyond any section coefficient");
 }

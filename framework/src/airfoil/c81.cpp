@@ -90,6 +90,8 @@ class Reader {
     t.mach = list(nm, false, nullptr, name + " Mach numbers");
     for (std::size_t k = 1; k < t.mach.size(); ++k)
       if (!(t.mach[k] > t.mach[k - 1])) fail("C81 " + name + ": Mach numbers must increase");
+    for (double m : t.mach)
+      if (!(m >= 0.0 && m < 1.0)) fail("C81 " + name + ": Mach number " + std::to_string(m) + " must lie in [0, 1)");
     for (int i = 0; i < na; ++i) {
       double a = 0.0;
       t.v.push_back(list(nm, true, &a, name + " row " + std::to_string(i + 1) + " of " + std::to_string(na)));

@@ -23,6 +23,7 @@
 #endif
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -268,7 +269,11 @@ int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& h
     result = sim.run();
   } catch (const std::exception& e) {
     result.steps = sim.completed_steps();
-    write_summary(a.out, cfg, host, result, "failed", e.what(), prov);
+    try {
+      write_summary(a.out, cfg, host, result, "failed", e.what(), prov);
+    } catch (const std::exception& w) {  // e.g. the disk that failed the run is full: report both
+      throw Error(std::string(e.what()) + ", and the failed run's summary could not be written: " + w.what());
+    }
     throw;  // reported by cli_main (exit 1)
   }
   write_summary(a.out, cfg, host, result, result.status, "", prov);
@@ -469,6 +474,9 @@ const std::map<std::string, const char*>& command_help() {
 }
 
 int cli_main(const std::vector<std::string>& args) {
+  // A file-size limit (ulimit -f) must end a write with EFBIG, reported with its file, not kill
+  // the process with SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
   if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
     std::fputs(kUsage, args.empty() ? stderr : stdout);
     return args.empty() ? 2 : 0;

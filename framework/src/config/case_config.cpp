@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -52,7 +53,7 @@ ParamSchema rotor_schema() {
   s.optional_nodefault<double>("omega", "Rotational speed Ω", "rad/s").positive();
   s.optional_nodefault<double>("tip_speed", "Tip speed ΩR", "m/s").positive();
   s.required<int>("blades", "Number of blades Nb").range(1, 64);
-  s.optional<double>("phase_deg", 0.0, "Azimuth of blade 0 at t = 0", "deg");
+  s.optional<double>("phase_deg", 0.0, "Azimuth of blade 0 at t = 0", "deg").range(-360.0, 360.0);
   s.required<double>("radius", "Rotor radius R", "m").positive();
   s.optional<double>("root_cutout", 0.0, "Start of the lifting blade, r0/R", "-").range(0.0, 0.95);
   s.optional_nodefault<double>("chord", "Constant chord (or give chord_root and chord_tip)", "m")
@@ -102,9 +103,23 @@ std::string number_text(double v) {
   return os.str();
 }
 
+// Largest advance ratio V∞/(ΩR) (in plane, and along the shaft) of a rotor: slowed-rotor tests
+// reach μ ≈ 1 (the slowed UH-60A rotor in the NFAC, Datta, Yeo & Norman, AHS Forum 67, 2011);
+// beyond 2 the retreating side is mostly reverse flow.
+constexpr double kMaxAdvanceRatio = 2.0;
+
 const std::vector<std::string> kTopKeys{"name", "description", "plugins", "flight", "reference",
                                         "rotors", "blade", "wake", "trim", "bodies", "vehicle",
                                         "time", "output", "quick", "fitted"};
+
+// A rotor or body name is a key in summary.json, a column prefix in loads.csv and a file name in
+// blade/ and body/: a word of letters, digits, '_' and '-' that starts with a letter or '_'.
+bool valid_component_name(const std::string& n) {
+  if (n.empty() || n.size() > 64 || !(std::isalpha(static_cast<unsigned char>(n[0])) || n[0] == '_')) return false;
+  for (char ch : n)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-')) return false;
+  return true;
+}
 
 ConfigNode empty_map(const SourceLocation& loc) {
   ConfigNode n;
@@ -186,6 +201,9 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
   if (rotors && rotors->is_map()) {
     for (const auto& e : rotors->map) {
       const std::string path = "rotors." + e.key;
+      if (!valid_component_name(e.key))
+        b.error(e.key_loc, path, "'" + e.key + "' is not a valid rotor name",
+                "a name is up to 64 letters, digits, '_' or '-', starting with a letter or '_'");
       RotorConfig rc;
       Params p = validate_block(e.value, rotor_schema(), path, b.diags, {"blade"});
       RotorSetup& s = rc.setup;
@@ -333,6 +351,12 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
         const Vec3& v = c.flight.freestream;
         const double vn = v.dot(s.e3), vin = (v - vn * s.e3).norm();
         const double mt = std::hypot(s.tip_speed() + vin, vn) / a;
+        const double mu = vin / s.tip_speed(), lc = std::abs(vn) / s.tip_speed();
+        if (!(mu <= kMaxAdvanceRatio && lc <= kMaxAdvanceRatio))
+          b.error(node ? node->loc : top, "rotors." + s.name,
+                  "advance ratio " + num(mu) + " (axial " + num(lc) + ") is beyond " + num(kMaxAdvanceRatio) +
+                      ": the blade and wake models are not meant for a rotor that slow against the flight speed",
+                  "raise the rotational speed or lower the flight speed");
         if (!(mt < 1.0))
           b.error(node ? node->loc : top, "rotors." + s.name,
                   "advancing-tip Mach number " + num(mt) + " is not below 1 (tip speed " + num(s.tip_speed()) +
@@ -408,8 +432,12 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
     if (!bodies->is_map())
       b.error(bodies->loc, "bodies", "expected a block of named bodies");
     else
-      for (const auto& e : bodies->map)
+      for (const auto& e : bodies->map) {
+        if (!valid_component_name(e.key))
+          b.error(e.key_loc, "bodies." + e.key, "'" + e.key + "' is not a valid body name",
+                  "a name is up to 64 letters, digits, '_' or '-', starting with a letter or '_'");
         c.bodies.push_back(b.plugin_block(e.value, "body", "bodies." + e.key, e.key, "Body"));
+      }
   }
   if (c.rotors.empty() && c.bodies.empty())
     b.error(top, "", "the case has no rotor and no body", "add a rotors: or bodies: block");

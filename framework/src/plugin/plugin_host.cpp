@@ -56,6 +56,63 @@ std::string fingerprint_difference(const std::string& plugin, const std::string&
   return d;
 }
 
+// The dynamic loader writes every relocation at its r_offset before any code of the library runs:
+// each must lie in one of the library's own writable loadable segments (a corrupt entry had made
+// dlopen write into another library's memory: SIGSEGV), and name a symbol of its .dynsym.
+template <class Bad>
+void check_relocations(int fd, off_t size, const std::vector<Elf64_Phdr>& loads, const Elf64_Phdr& dyn,
+                       const Elf64_Ehdr& eh, const Bad& bad) {
+  if (dyn.p_type != PT_DYNAMIC) return;
+  auto pread_all = [&](void* buf, std::size_t n, std::uint64_t off) {
+    return off <= static_cast<std::uint64_t>(size) && n <= static_cast<std::uint64_t>(size) - off &&
+           ::pread(fd, buf, n, static_cast<off_t>(off)) == static_cast<ssize_t>(n);
+  };
+  auto file_offset = [&](std::uint64_t vaddr, std::uint64_t len, std::uint64_t& off) {
+    for (const auto& l : loads)
+      if (vaddr >= l.p_vaddr && len <= l.p_filesz && vaddr - l.p_vaddr <= l.p_filesz - len) {
+        off = l.p_offset + (vaddr - l.p_vaddr);
+        return true;
+      }
+    return false;
+  };
+  if (dyn.p_filesz > (std::uint64_t(1) << 20)) throw bad("corrupt dynamic section");
+  std::vector<Elf64_Dyn> d(dyn.p_filesz / sizeof(Elf64_Dyn));
+  if (!pread_all(d.data(), d.size() * sizeof(Elf64_Dyn), dyn.p_offset)) throw bad("corrupt dynamic section");
+  std::uint64_t rela = 0, relasz = 0, jmprel = 0, pltrelsz = 0;
+  for (const auto& e : d) {
+    if (e.d_tag == DT_NULL) break;
+    if (e.d_tag == DT_RELA) rela = e.d_un.d_ptr;
+    if (e.d_tag == DT_RELASZ) relasz = e.d_un.d_val;
+    if (e.d_tag == DT_JMPREL) jmprel = e.d_un.d_ptr;
+    if (e.d_tag == DT_PLTRELSZ) pltrelsz = e.d_un.d_val;
+  }
+  std::uint64_t nsym = 0;  // .dynsym entries, from the section headers when there are any
+  for (unsigned i = 0; i < eh.e_shnum; ++i) {
+    Elf64_Shdr sh{};
+    if (pread_all(&sh, sizeof sh, eh.e_shoff + std::uint64_t(i) * sizeof sh) && sh.sh_type == SHT_DYNSYM &&
+        sh.sh_entsize == sizeof(Elf64_Sym))
+      nsym = sh.sh_size / sizeof(Elf64_Sym);
+  }
+  for (const auto& [addr, bytes] : {std::pair{rela, relasz}, std::pair{jmprel, pltrelsz}}) {
+    if (bytes == 0) continue;
+    std::uint64_t off = 0;
+    if (bytes > (std::uint64_t(256) << 20) || !file_offset(addr, bytes, off))
+      throw bad("corrupt relocation table");
+    std::vector<Elf64_Rela> r(bytes / sizeof(Elf64_Rela));
+    if (!pread_all(r.data(), r.size() * sizeof(Elf64_Rela), off)) throw bad("corrupt relocation table");
+    for (const auto& x : r) {
+      bool inside = false;
+      for (const auto& l : loads)
+        inside = inside || ((l.p_flags & PF_W) && x.r_offset >= l.p_vaddr && x.r_offset - l.p_vaddr <= l.p_memsz &&
+                            l.p_memsz - (x.r_offset - l.p_vaddr) >= 8);
+      if (!inside)
+        throw bad("corrupt relocation: it would write at address " + std::to_string(x.r_offset) +
+                  ", outside the library's writable segments");
+      if (nsym > 0 && ELF64_R_SYM(x.r_info) >= nsym) throw bad("corrupt relocation: no such symbol");
+    }
+  }
+}
+
 // Reads the plugin note from the ELF file before it is loaded: the file must be a regular file of
 // at most 1 GiB, an ELF shared object for this machine whose segments lie inside the file (a
 // truncated library would fault when mapped), with a .rotorlab_plugin section holding a note of
@@ -95,6 +152,8 @@ void inspect_library_file(const std::string& file) {
     throw bad("built for another machine (ELF machine " + std::to_string(eh.e_machine) + ")");
   if (eh.e_phentsize != sizeof(Elf64_Phdr) || eh.e_shentsize != sizeof(Elf64_Shdr))
     throw bad("corrupt ELF header");
+  std::vector<Elf64_Phdr> loads;
+  Elf64_Phdr dynamic{};
   for (unsigned i = 0; i < eh.e_phnum; ++i) {
     Elf64_Phdr ph{};
     read_at(&ph, sizeof ph, eh.e_phoff + std::uint64_t(i) * sizeof ph, "program header");
@@ -102,7 +161,10 @@ void inspect_library_file(const std::string& file) {
                                  ph.p_filesz > static_cast<std::uint64_t>(size) - ph.p_offset))
       throw bad("truncated: a loadable segment ends at byte " + std::to_string(ph.p_offset + ph.p_filesz) +
                 " of a " + std::to_string(size) + "-byte file");
+    if (ph.p_type == PT_LOAD) loads.push_back(ph);
+    if (ph.p_type == PT_DYNAMIC) dynamic = ph;
   }
+  check_relocations(fd, size, loads, dynamic, eh, bad);
   const char* kNoNote = "'%s' is not a rotorlab plugin (no " ROTORLAB_PLUGIN_NOTE_SECTION
                         " section: a library built before plugin ABI 7 has none; rebuild it)";
   auto no_note = [&] {

@@ -184,3 +184,20 @@ TEST(AssessResult, UnconvergedBladeSolvesInTheWindow) {
             "residual 0.0164, tolerance 1e-06)");
   EXPECT_EQ(window.status_reasons[1], "trim not converged: residual 0.001 above the tolerance 1e-05");
 }
+
+// Blade loading C_T/σ above 1 (a mean section C_l of about 6) is beyond any airfoil: σ = 2·0.1/π
+// = 0.0637 here, so C_T = 0.2 is a loading of 3.14; 0.05 (0.79) passes this check.
+TEST(AssessResult, BladeLoadingAboveOneIsImplausible) {
+  const std::vector<RotorSetup> r{rotor(Vec3::Zero(), Vec3::UnitZ())};
+  RunResult high, fine;
+  high.components = {loads("rotor", Vec3::UnitZ(), 0.2, 1.0)};
+  fine.components = {loads("rotor", Vec3::UnitZ(), 0.05, 1.0)};
+  assess_result(config(Vec3::Zero()), r, high);
+  assess_result(config(Vec3::Zero()), r, fine);
+  EXPECT_EQ(high.status, "implausible");
+  ASSERT_EQ(high.status_reasons.size(), 1u);
+  EXPECT_EQ(high.status_reasons[0],
+            "rotor 'rotor': blade loading |C_F|/sigma = 3.14 on its own basis is above 1 (a mean section lift "
+            "coefficient of about 6 |C_F|/sigma)");
+  EXPECT_EQ(fine.status, "ok");
+}

@@ -461,8 +461,9 @@ RunResult Simulation::run() {
       const auto now = std::chrono::steady_clock::now();
       const double el = std::chrono::duration<double>(now - t0).count();
       const long decile = (10 * (n + 1)) / N;
-      const bool show = tty ? std::chrono::duration<double>(now - last).count() > 0.5 || n + 1 == N
-                            : decile != last_decile;
+      // a terminal: twice a second; a log: every tenth of the run, and at least every 30 s
+      const double since = std::chrono::duration<double>(now - last).count();
+      const bool show = tty ? since > 0.5 || n + 1 == N : decile != last_decile || since > 30.0;
       if (show) {
         last = now;
         last_decile = decile;
@@ -533,6 +534,18 @@ void assess_result(const CaseConfig& cfg, const std::vector<RotorSetup>& rotors,
                                             ? r.controls.names[static_cast<std::size_t>(k)]
                                             : std::to_string(k)) +
                              "' = " + num(rad2deg(r.controls.values(k))) + " deg is beyond +-90 deg");
+  for (std::size_t i = 0; i < rotors.size() && i < r.components.size(); ++i) {
+    // Blade loading C_T/σ on the rotor's own basis: a mean section C_l of about 6 C_T/σ, so C_T/σ
+    // above 1 is beyond any airfoil (a slowed rotor stays below 0.2).
+    const ComponentSummary& c = r.components[i];
+    const RotorSetup& su = rotors[i];
+    const double own = basis.force_scale() / (cfg.flight.density * kPi * su.radius * su.radius *
+                                              su.tip_speed() * su.tip_speed());
+    const double loading = std::abs(c.cf.head<3>().norm()) * own / su.solidity();
+    if (su.solidity() > 0 && su.tip_speed() > 0 && !(loading <= 1.0))
+      set("implausible", "rotor '" + c.name + "': blade loading |C_F|/sigma = " + num(loading) +
+                             " on its own basis is above 1 (a mean section lift coefficient of about 6 |C_F|/sigma)");
+  }
   for (std::size_t i = 0; i < rotors.size() && i < r.components.size(); ++i) {
     const ComponentSummary& c = r.components[i];
     if (!std::isfinite(c.pitch_075)) continue;
