@@ -125,3 +125,10 @@ rotorlab_cli_test(cli_phase_out_of_range 2 "rotors.rotor.phase_deg: value 1e308 
   check ${ct} --set rotors.rotor.phase_deg=1e308)
 rotorlab_cli_test(cli_advance_ratio_beyond_2 2 "error: rotors.rotor: advance ratio 566.4 (axial 0) is beyond 2"
   check ${ct} --set flight.speed=339 --set rotors.rotor.rpm=5)
+# SIGINT stops a run after its step: exit 1, "failed" summary, files kept (an inherited "ignore",
+# as a background job has, had let it run on to "ok").
+add_test(NAME cli_sigint_stops_the_run COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.sh 1
+  "rotorlab: error: interrupted by signal 2 (Interrupt) after step"
+  /bin/bash -c "\"$0\" \"$@\" & pid=$! && sleep 1 && kill -INT $pid && wait $pid"
+  $<TARGET_FILE:rotorlab> run ${ct} -o ${ROTORLAB_CLI_OUT}/sigint --quiet --force --set time.revolutions=20000)
+set_tests_properties(cli_sigint_stops_the_run PROPERTIES LABELS unit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

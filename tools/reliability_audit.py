@@ -22,8 +22,8 @@ Outcomes (BAD ones marked *):
                    command that succeeded)
   flagged          exit 0 with a non-"ok" status and status_reasons
   killed-clean     (kill class) the run was killed by the audit and left no summary saying "ok"
-  slow             the timeout was reached while the run reported progress (10 % or more of its
-                   steps) with an ETA below 1 h
+  slow             the timeout was reached while the run was still reporting progress (its step
+                   count growing) with an ETA below 1 h
                    (a large case within the documented limits, not a hang; listed in findings.md)
   * signal         the process died of a signal the audit did not send (crash)
   * hang           the timeout was reached
@@ -283,8 +283,9 @@ def classify(t):
         prog = PROGRESS.findall(t.stderr)
         if prog:
             t.note = "last progress: step %s/%s, elapsed %s s, ETA %s s" % prog[-1]
-        # progress at 10 % or later with a finite ETA below an hour: a large case, not a hang
-        t.outcome = "slow" if prog and int(prog[-1][0]) * 10 >= int(prog[-1][1]) \
+        # still advancing (two progress lines, the steps growing; rotorlab prints one at least
+        # every 30 s) with an ETA below an hour: a large case, not a hang
+        t.outcome = "slow" if len(prog) >= 2 and int(prog[-1][0]) > int(prog[0][0]) \
             and float(prog[-1][3]) < 3600 else "hang"
         return
     if t.killed:
@@ -317,7 +318,8 @@ def classify(t):
             t.outcome = "rejected"
         return
     if t.rc == 1:
-        if have_loads and re.search(r"cannot write '[^']*summary\.json'", t.stderr):
+        first = re.search(r"cannot write '([^']*)'", t.stderr)
+        if have_loads and first and first.group(1).endswith("summary.json"):
             try:
                 with open(os.path.join(out, "loads.csv"), errors="replace") as fh:
                     rows = sum(1 for _ in fh)

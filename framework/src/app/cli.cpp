@@ -477,6 +477,16 @@ int cli_main(const std::vector<std::string>& args) {
   // A file-size limit (ulimit -f) must end a write with EFBIG, reported with its file, not kill
   // the process with SIGXFSZ.
   std::signal(SIGXFSZ, SIG_IGN);
+  // SIGINT / SIGTERM: the run stops after its step and says so ("failed", files kept); a second
+  // signal ends the process at once. An inherited "ignore" (a background job) is overridden.
+  struct sigaction sa {};
+  sa.sa_handler = [](int sig) {
+    request_stop(sig);
+    std::signal(sig, SIG_DFL);
+  };
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
   if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
     std::fputs(kUsage, args.empty() ? stderr : stdout);
     return args.empty() ? 2 : 0;

@@ -7,6 +7,7 @@
 
 #include <omp.h>
 
+#include <atomic>
 #include <chrono>
 #include <cerrno>
 #include <cmath>
@@ -441,6 +442,13 @@ Simulation::~Simulation() = default;
 long Simulation::completed_steps() const { return impl_->completed; }
 const Scene& Simulation::scene() const { return impl_->scene; }
 
+namespace {
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the stop flag is set from a signal handler");
+}  // namespace
+
+void request_stop(int signal) noexcept { g_stop_signal.store(signal, std::memory_order_relaxed); }
+
 RunResult Simulation::run() {
   Impl& s = *impl_;
   const auto t0 = std::chrono::steady_clock::now();
@@ -457,6 +465,9 @@ RunResult Simulation::run() {
   RunResult res;
   for (long n = 0; n < N; ++n) {
     s.step(n, csv);
+    if (const int sig = g_stop_signal.load(std::memory_order_relaxed))
+      throw Error("interrupted by signal " + std::to_string(sig) + " (" + strsignal(sig) + ") after step " +
+                  std::to_string(n + 1) + " of " + std::to_string(N) + "; the files written so far are kept");
     if (!s.opts.quiet) {
       const auto now = std::chrono::steady_clock::now();
       const double el = std::chrono::duration<double>(now - t0).count();

@@ -90,6 +90,11 @@ struct RunResult {
 /// implausible > unconverged, untrimmed). Adds the reasons to `r`.
 ROTORLAB_API void assess_result(const CaseConfig& cfg, const std::vector<RotorSetup>& rotors, RunResult& r);
 
+/// Asks every running Simulation to stop after its current step (async-signal-safe: the command
+/// calls it from its SIGINT and SIGTERM handlers). The run then fails with "interrupted by signal
+/// N", keeping the files written so far, and its summary says "failed".
+ROTORLAB_API void request_stop(int signal) noexcept;
+
 class ROTORLAB_API Simulation {
  public:
   Simulation(const CaseConfig& config, PluginHost& host, const Services& services, RunOptions opts);
