@@ -2,6 +2,7 @@
 
 #include <rotorlab/momentum_theory.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace rotorlab;
@@ -14,6 +15,9 @@ ParamSchema UniformInflow::schema() {
   s.optional<double>("induced_power_factor", 1.0, "κ multiplying the momentum inflow (1 = ideal)", "-")
       .range(0.5, 2.0);
   s.optional<double>("relaxation", 0.5, "Under-relaxation ω of λ per wake step", "-").range(0.01, 1.0);
+  s.optional<bool>("newton_cap", true,
+                   "Cap ω at the Newton step 1/(1 + κ g' σ a/4) of the blade-inflow coupling (stable at low "
+                   "thrust; docs/uniform_inflow.md)");
   s.optional<double>("axial_extent", 0.5, "Points within this axial distance /R of a disk feel it", "-")
       .positive();
   s.optional<double>("radial_extent", 1.05, "Points within this radius /R of the axis feel it", "-")
@@ -25,6 +29,7 @@ UniformInflow::UniformInflow(const Params& p, const Services&)
     : combined_(p.get<std::string>("coaxial") == "combined"),
       kappa_(p.get<double>("induced_power_factor")),
       relaxation_(p.get<double>("relaxation")),
+      newton_cap_(p.get<bool>("newton_cap")),
       axial_extent_(p.get<double>("axial_extent")),
       radial_extent_(p.get<double>("radial_extent")) {}
 
@@ -46,15 +51,32 @@ void UniformInflow::initialize(const Scene& scene) {
 
 void UniformInflow::advance(const Step&, const Scene& scene, const VortexElements&) {
   const std::size_t n = disks_.size();
-  std::vector<double> group_ct(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) group_ct[static_cast<std::size_t>(disks_[i].group)] += scene.rotors[i].own_ct;
+  std::vector<double> group_ct(n, 0.0), group_sigma(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    group_ct[static_cast<std::size_t>(disks_[i].group)] += scene.rotors[i].own_ct;
+    group_sigma[static_cast<std::size_t>(disks_[i].group)] += scene.rotors[i].setup->solidity();
+  }
   for (std::size_t i = 0; i < n; ++i) {
     Disk& d = disks_[i];
     const Vec3& v = scene.flight.freestream;
     const double mu = (v - v.dot(d.e3) * d.e3).norm() / d.tip_speed;
     const double lc = -v.dot(d.e3) / d.tip_speed;
-    const double target = glauert_inflow(group_ct[static_cast<std::size_t>(d.group)], mu, lc);
-    d.lambda_i += relaxation_ * (target - d.lambda_i);
+    const double ct = group_ct[static_cast<std::size_t>(d.group)];
+    const double target = glauert_inflow(ct, mu, lc);
+    // A stable relaxation. The blades' thrust falls with the inflow, dC_T/dλ ≈ −σa/4 (strip theory,
+    // a = 5.73/rad), and momentum raises the inflow with the thrust, g' = dλ/dC_T (Glauert:
+    // 1/(2s + C_T(λ_c + λ)/s²), s = √(μ² + (λ_c + λ)²); 1/(4λ) in hover). The map
+    // λ ← λ + ω(g(C_T(κλ)) − λ) has the multiplier 1 − ω(1 + κ g' σa/4), below −1 with ω = 0.5 at
+    // low thrust in hover (λ < 0.015 for Caradonna–Tung, where the run then settled on a period-2
+    // cycle with C_T 3.5 times the closed form at 1°). ω is capped at the Newton step
+    // 1/(1 + κ g' σa/4); the fixed point is unchanged.
+    double omega = relaxation_;
+    const double sl = std::sqrt(mu * mu + (lc + std::abs(target)) * (lc + std::abs(target)));
+    if (newton_cap_ && sl > 1e-12) {
+      const double gprime = 1.0 / (2.0 * sl + std::abs(ct) * (lc + std::abs(target)) / (sl * sl));
+      omega = std::min(omega, 1.0 / (1.0 + kappa_ * gprime * group_sigma[static_cast<std::size_t>(d.group)] * 5.73 / 4.0));
+    }
+    d.lambda_i += omega * (target - d.lambda_i);
   }
 }
 

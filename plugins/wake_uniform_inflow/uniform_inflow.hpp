@@ -49,4 +49,5 @@ class UniformInflow final : public rotorlab::WakeModel {
   std::vector<Disk> disks_;
   bool combined_ = true;
   double kappa_ = 1.0, relaxation_ = 0.5, axial_extent_ = 0.5, radial_extent_ = 1.05;
+  bool newton_cap_ = true;  // cap the relaxation at the coupling's Newton step
 };

@@ -19,6 +19,9 @@ Params params(double relaxation, const std::string& coaxial = "combined") {
   p.set("coaxial", coaxial, {});
   p.set("induced_power_factor", 1.0, {});
   p.set("relaxation", relaxation, {});
+  // These tests hold C_T fixed (no blades answer the inflow), so the Newton cap of the
+  // blade-inflow coupling does not apply: the relaxation is exactly the one given.
+  p.set("newton_cap", false, {});
   p.set("axial_extent", 0.5, {});
   p.set("radial_extent", 1.05, {});
   return p;

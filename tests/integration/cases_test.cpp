@@ -52,6 +52,19 @@ TEST(BladeElement, UntwistedLinearLiftMatchesClosedFormThrust) {
   EXPECT_NEAR(summary_value(r.dir, "rotor", "CP") / (ct * lambda), 1.0, 0.01);
 }
 
+// The same closed form at 1° collective, where λ ≈ 0.01: with the relaxation ω = 0.5 the
+// momentum iteration had settled on a period-2 cycle (C_T 7.4e-4, 3.5 times the closed form 2.14e-4);
+// the capped (Newton) relaxation converges to it. Exact quadratic for λ, same 1 % argument.
+TEST(BladeElement, LowThrustUniformInflowConvergesToTheClosedForm) {
+  const double theta = 1.0 * M_PI / 180.0, a = 2 * M_PI, sigma = 2 * 0.1905 / (M_PI * 1.143), k = sigma * a / 2.0;
+  const RunOutput r = run_case(kCT, {"rotors.rotor.collective_deg=1", "blade.lift_model=linear", "blade.tip_loss=none",
+                                     "blade.cd0=0", "blade.stations=200", "rotors.rotor.root_cutout=0",
+                                     "wake.induced_power_factor=1.0", "time.revolutions=20"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double lambda = (-k / 2.0 + std::sqrt(k * k / 4.0 + 8.0 * k * theta / 3.0)) / 4.0;  // 2λ² = k(θ/3 − λ/2)
+  EXPECT_NEAR(summary_value(r.dir, "rotor", "CT") / (2.0 * lambda * lambda), 1.0, 0.01);
+}
+
 // Issue 2 acceptance: the coaxial hover example trims to its thrust and is torque-balanced:
 // |vehicle C_Mz| below 1 % of either rotor's power coefficient.
 TEST(CoaxialHover, TrimsThrustAndBalancesTorque) {
