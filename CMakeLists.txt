@@ -12,6 +12,11 @@ endif()
 
 option(ROTORLAB_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 option(ROTORLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+# Sanitizer build (docs/reliability.md): e.g. -DROTORLAB_SANITIZE=address,undefined compiles the
+# kernel, the plugins and the tests with -fsanitize=<list>; every UBSan finding aborts the test.
+set(ROTORLAB_SANITIZE "" CACHE STRING "Sanitizers for every target (e.g. address,undefined); empty: none")
+# libFuzzer targets in tests/fuzz (clang only; docs/reliability.md).
+option(ROTORLAB_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
@@ -34,6 +39,20 @@ if(ROTORLAB_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+if(ROTORLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROTORLAB_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  if(NOT ROTORLAB_SANITIZE)
+    set(ROTORLAB_SANITIZE address,undefined)
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(ROTORLAB_SANITIZE)
+  add_compile_options(-fsanitize=${ROTORLAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${ROTORLAB_SANITIZE})
+endif()
+
 include(cmake/Rotorlab.cmake)
 
 if(ROTORLAB_BUILD_TESTS)
@@ -46,4 +65,7 @@ add_subdirectory(framework)
 add_subdirectory(plugins)
 if(ROTORLAB_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(ROTORLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

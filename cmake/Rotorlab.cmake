@@ -8,7 +8,11 @@ function(rotorlab_add_plugin name)
   set_target_properties(${name} PROPERTIES PREFIX "lib"
     LIBRARY_OUTPUT_DIRECTORY ${ROTORLAB_PLUGIN_DIR}
     BUILD_RPATH "$ORIGIN/../.." INSTALL_RPATH "$ORIGIN/../..")
-  target_link_options(${name} PRIVATE "LINKER:--no-undefined")
+  # clang links the sanitizer runtimes into executables only: a sanitized plugin takes its
+  # __asan_*/__ubsan_* symbols from the executable that loads it.
+  if(NOT (ROTORLAB_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+    target_link_options(${name} PRIVATE "LINKER:--no-undefined")
+  endif()
   install(TARGETS ${name} LIBRARY DESTINATION lib/rotorlab/plugins)
 endfunction()
 

@@ -2,7 +2,8 @@
 # rotorlab set-up on a fresh Debian 12 machine: install what is missing, configure, build (Release).
 #   bash tools/bootstrap.sh run    ... then run the main job (the ABC study at quick resolution,
 #                                      or Caradonna-Tung while the study is not available)
-#   bash tools/bootstrap.sh test   ... then run the whole test suite with ctest
+#   bash tools/bootstrap.sh test   ... then run the whole test suite with ctest, then the
+#                                      sanitizer and fuzzing jobs (tools/sanitize.sh)
 # As root the missing Debian packages are installed with apt-get; otherwise the exact apt-get
 # line is printed and the script stops (exit 1).
 set -euo pipefail
@@ -13,6 +14,8 @@ build=${ROTORLAB_BUILD_DIR:-$root/build}
 
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev
           libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy)
+# test mode also builds the libFuzzer targets with clang (tools/sanitize.sh)
+if [ "$mode" = test ]; then packages+=(clang-14 libclang-rt-14-dev libomp-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -50,5 +53,6 @@ case "$mode" in
   test)
     cd "$build"
     ctest --output-on-failure -j"$jobs" --timeout 900
+    bash "$root/tools/sanitize.sh" all 60
     ;;
 esac

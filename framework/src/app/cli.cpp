@@ -115,8 +115,7 @@ std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, Ca
 
 }  // namespace
 
-/// Loads a case (extends, quick overrides, --set), loads its plugins and validates it.
-CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& services) {
+ConfigNode compose_case(const CaseArgs& a) {
   ConfigNode root = load_case(a.file);
   if (a.quick) {
     if (const ConfigNode* q = root.find("quick"); q && q->is_map()) {
@@ -126,6 +125,12 @@ CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& ser
     }
   }
   apply_overrides(root, a.sets);
+  return root;
+}
+
+/// Loads a case (extends, quick overrides, --set), loads its plugins and validates it.
+CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& services) {
+  ConfigNode root = compose_case(a);
   if (const ConfigNode* pl = root.find("plugins"); pl && pl->is_seq()) {
     std::vector<Diagnostic> d;
     for (const auto& p : pl->seq) {

@@ -9,6 +9,7 @@ namespace rotorlab {
 
 class PluginHost;
 class Services;
+struct ConfigNode;
 struct CaseConfig;
 
 /// A case named on the command line with its overrides.
@@ -17,6 +18,10 @@ struct CaseArgs {
   std::vector<std::string> sets;  ///< --set path=value, in order
   bool quick = false, quiet = false;
 };
+
+/// The composed document of a case: its `extends` chain and `remove` lists, then its `quick:`
+/// overrides when quick, then --set. Throws ConfigError. Loads no library and validates nothing.
+ROTORLAB_API ConfigNode compose_case(const CaseArgs& a);
 
 /// Loads a case (extends, `quick:` overrides when quick or CI=true, then --set), loads the
 /// libraries of its `plugins:` list and validates it. Throws ConfigError with every diagnostic.

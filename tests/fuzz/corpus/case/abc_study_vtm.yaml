@@ -1,0 +1,20 @@
+# The reductionist study with the wake model of the reference study (§2.6–2.7): Weissinger-L blades
+# shedding into the Vorticity Transport Model (nested grid levels; the propulsor and the bodies in
+# the same grid), each configuration trimmed at μ = 0.15 with a fixed gain K (the case files give
+# it and a start near the prescribed-wake trim). Run:
+#   rotorlab study configs/abc/study_vtm.yaml -o out/abc_vtm
+# Cost at the cases' resolution (main rotor R/10, propulsor R_p/11.2, 68 steps per revolution,
+# 4 blade sub-steps with the propulsor, 32 revolutions) is in docs/performance.md. --quick (the main
+# job) halves the time step (34 steps per revolution: the propulsor turns 45° per step, 11° per
+# sub-step) and runs 10 revolutions, averaging the last 2; none of the three trims in that time.
+name: abc_reductionist_vtm
+title: "ABC compound helicopter at μ = 0.15 (Weissinger-L + VTM): isolated rotor, rotor + propulsor, full aircraft"
+variants:
+  - {name: isolated_rotor, label: "Isolated main rotor", case: isolated_rotor_vtm.yaml}
+  - {name: rotor_propulsor, label: "Main rotor + propulsor", case: rotor_propulsor_vtm.yaml}
+  - {name: full, label: "Full configuration", case: full_vtm.yaml}
+differences:
+  - [rotor_propulsor, full]
+quick:                            # the main job (README): 34 steps per revolution, 10 revolutions, 2 averaged
+  set: ["time.steps_per_rev=34", "time.revolutions=10", "time.average_revs=2", "trim.average_revs=2"]
+report: {main_rotor: [upper, lower], propulsor: prop, body: fuselage, propulsor_revolutions: 17, main_revolutions: 4}
