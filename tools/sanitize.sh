@@ -51,9 +51,11 @@ run_asan() {
 fuzz_one() {
   local t=$1 s=$2 len=$3
   local work="$fuzz_build/corpus/$t" found="$fuzz_build/findings/$t"
+  local dict=() name=${t%_fuzz}
   mkdir -p "$work" "$found"
-  if "$fuzz_build/bin/$t" "$work" "$root/tests/fuzz/corpus/${t%_fuzz}" -max_total_time="$s" -timeout=10 \
-       -rss_limit_mb=2048 -max_len="$len" -print_final_stats=1 -artifact_prefix="$found/" \
+  [ -f "$root/tests/fuzz/$name.dict" ] && dict=(-dict="$root/tests/fuzz/$name.dict")
+  if "$fuzz_build/bin/$t" "$work" "$root/tests/fuzz/corpus/$name" "${dict[@]}" -max_total_time="$s" \
+       -timeout=10 -rss_limit_mb=2048 -max_len="$len" -print_final_stats=1 -artifact_prefix="$found/" \
        > "$fuzz_build/$t.log" 2>&1; then
     echo "[sanitize] $(stamp) fuzz $t: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$fuzz_build/$t.log" | grep -o '[0-9]*$') runs, corpus $(ls "$work" | wc -l) new inputs, no finding"
   else
@@ -75,7 +77,7 @@ run_fuzz() {
   echo "[sanitize] $(stamp) fuzz: each target for $seconds s, $jobs at a time"
   local rc=0 pids=() spec
   # target:max_len (the largest seed of each corpus fits)
-  for spec in case_fuzz:16384 airfoil_fuzz:32768 mesh_fuzz:8192; do
+  for spec in case_fuzz:8192 airfoil_fuzz:32768 mesh_fuzz:8192; do
     fuzz_one "${spec%%:*}" "$seconds" "${spec##*:}" &
     pids+=($!)
     if [ ${#pids[@]} -ge "$jobs" ]; then wait "${pids[0]}" || rc=1; pids=("${pids[@]:1}"); fi

@@ -8,7 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -216,6 +219,29 @@ TEST(Yaml, AliasesAndDocumentsStayWithinTheLimits) {
   EXPECT_EQ(message("a: [[[[1]]]]\n"), "no error");
   EXPECT_EQ(message("a: 1\nb: 2\na: 3\n"),
             "c.yaml:3:1: error: a: duplicate key\n  hint: each key may appear once per block");
+}
+
+// Issue 19: text after the top-level node that no YAML rule takes (a ',' in block context) had
+// made yaml-cpp 0.7's LoadAll loop without end, adding a null document per turn until memory ran
+// out. Run in a child process, so that such a loop ends the test (SIGALRM) instead of hanging it.
+TEST(Yaml, TextAfterTheTopLevelNodeIsAnErrorNotAHang) {
+  EXPECT_EXIT(
+      {
+        alarm(3);
+        for (const char* text : {"[1], [2]\na: 1\n", "{a: 1}, x\n", "\"a\", b\n"}) {
+          try {
+            parse_yaml(text, "c.yaml");
+          } catch (const ConfigError& e) {
+            const Diagnostic& d = e.diagnostics()[0];
+            std::fprintf(stderr, "%s %s|", d.loc.str().c_str(), d.message.c_str());
+          }
+        }
+        std::exit(3);
+      },
+      ::testing::ExitedWithCode(3),
+      "^c\\.yaml:1:4 YAML syntax error: text after the top-level node\\|"
+      "c\\.yaml:1:7 YAML syntax error: text after the top-level node\\|"
+      "c\\.yaml:1:4 YAML syntax error: text after the top-level node\\|$");
 }
 
 // Issue 19: a map of 99 990 keys (within the node limit) loads and merges in linear time (the

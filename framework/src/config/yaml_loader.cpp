@@ -2,9 +2,12 @@
 
 #include "config/text_file.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <unordered_set>
 
 namespace fs = std::filesystem;
@@ -64,6 +67,33 @@ struct Converter {
     }
     return c;
   }
+};
+
+// Counts the documents of a text up to the second one and keeps where its first node is. Used
+// instead of YAML::LoadAll, which in yaml-cpp 0.7 loops without end on a token no rule consumes
+// (e.g. "[1], [2]": a ',' in block context, yaml-cpp issue #1040), adding a null document per turn.
+struct DocumentCounter final : YAML::EventHandler {
+  int documents = 0;
+  bool second_node_seen = false;
+  YAML::Mark second_start, second_node;
+  void OnDocumentStart(const YAML::Mark& m) override {
+    if (++documents == 2) second_start = m;
+  }
+  void OnDocumentEnd() override {}
+  void node(const YAML::Mark& m) {
+    if (documents == 2 && !second_node_seen) second_node = m, second_node_seen = true;
+  }
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
 };
 
 // `key` of a case file holds a file name or path (a scalar) or a list of them.
@@ -141,22 +171,32 @@ ConfigNode load_recursive(const std::string& path, std::vector<std::string>& sta
 }  // namespace
 
 ConfigNode parse_yaml(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> docs;
+  DocumentCounter count;
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (count.documents < 2 && parser.HandleNextDocument(count)) {
+    }
+    if (count.documents == 1) doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(Diagnostic{loc_of(e.mark, file), "", "YAML syntax error: " + e.msg, ""});
   }
-  if (docs.size() > 1)
-    throw ConfigError(Diagnostic{loc_of(docs[1].Mark(), file), "", "a second YAML document",
-                                 "a case file holds one document: remove the '---' line or split the file"});
-  if (docs.empty()) {
+  if (count.documents > 1) {
+    const auto at = static_cast<std::size_t>(std::max(count.second_start.pos, 0));
+    if (at < text.size() && text.compare(at, 3, "---") == 0)
+      throw ConfigError(Diagnostic{loc_of(count.second_node, file), "", "a second YAML document",
+                                   "a case file holds one document: remove the '---' line or split the file"});
+    throw ConfigError(Diagnostic{loc_of(count.second_node, file), "", "YAML syntax error: text after the top-level node",
+                                 "a case file is one YAML map of blocks"});
+  }
+  if (count.documents == 0) {
     ConfigNode empty;
     empty.loc.file = file;
     return empty;
   }
   Converter c{file};
-  return c.convert(docs[0], 0);
+  return c.convert(doc, 0);
 }
 
 ConfigNode read_yaml_file(const std::string& path) {
