@@ -169,8 +169,7 @@ std::string claim_output_dir(const std::string& dir, bool force) {
   return "";
 }
 
-/// Loads a case (extends, quick overrides, --set), loads its plugins and validates it.
-CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& services) {
+ConfigNode compose_case(const CaseArgs& a, std::vector<std::string>* applied_out) {
   ConfigNode root = load_case(a.file);
   std::vector<std::string> applied;
   if (a.quick) {
@@ -191,6 +190,14 @@ CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& ser
   apply_unsets(root, a.unsets);
   for (const auto& u : a.unsets) applied.push_back("unset " + u);
   apply_overrides(root, a.sets);
+  if (applied_out) *applied_out = std::move(applied);
+  return root;
+}
+
+/// Loads a case (extends, quick overrides, --unset, --set), loads its plugins and validates it.
+CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& services) {
+  std::vector<std::string> applied;
+  ConfigNode root = compose_case(a, &applied);
   if (const ConfigNode* pl = root.find("plugins"); pl && pl->is_seq()) {
     std::vector<Diagnostic> d;
     for (const auto& p : pl->seq) {

@@ -9,6 +9,7 @@ namespace rotorlab {
 
 class PluginHost;
 class Services;
+struct ConfigNode;
 struct CaseConfig;
 
 /// A case named on the command line with its overrides.
@@ -27,6 +28,11 @@ ROTORLAB_API const std::vector<std::string>& run_output_entries();
 /// entries of run_output_entries() are removed from it, other files stay). Otherwise the message
 /// for the user, naming the first entries found.
 ROTORLAB_API std::string claim_output_dir(const std::string& dir, bool force);
+
+/// The composed document of a case: its `extends` chain and `remove` lists, then its `quick:`
+/// overrides when quick, then --unset and --set. Throws ConfigError. Loads no library and validates
+/// nothing. `applied`, when given, receives the path=value overrides applied on top of the files.
+ROTORLAB_API ConfigNode compose_case(const CaseArgs& a, std::vector<std::string>* applied = nullptr);
 
 /// Loads a case (extends, `quick:` overrides when quick or CI=true, then --set), loads the
 /// libraries of its `plugins:` list and validates it. Throws ConfigError with every diagnostic.
