@@ -183,7 +183,8 @@ void inspect_library_file(const std::string& file) {
     read_at(&sh, sizeof sh, eh.e_shoff + std::uint64_t(i) * sizeof sh, "section header");
     if (sh.sh_name >= strtab.size() || std::strcmp(strtab.c_str() + sh.sh_name, ROTORLAB_PLUGIN_NOTE_SECTION) != 0)
       continue;
-    if (sh.sh_size != sizeof(PluginNote) || sh.sh_type != SHT_PROGBITS)
+    // At least the note (AddressSanitizer pads instrumented globals with a redzone after them).
+    if (sh.sh_size < sizeof(PluginNote) || sh.sh_size > sizeof(PluginNote) + 4096 || sh.sh_type != SHT_PROGBITS)
       throw bad("its " ROTORLAB_PLUGIN_NOTE_SECTION " section is not a rotorlab plugin note");
     PluginNote note{};
     read_at(&note, sizeof note, sh.sh_offset, "plugin note");
