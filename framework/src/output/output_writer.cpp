@@ -47,7 +47,7 @@ void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHo
   static const char* names[6] = {"CFx", "CFy", "CFz", "CMx", "CMy", "CMz"};
   JsonWriter j;
   j.begin_object();
-  j.value("format_version", 1);
+  j.value("format_version", 2);  // 2: averaging.steps counts the window's steps (it had held the run's)
   j.value("status", status);
   if (!error.empty()) j.value("error", error);
   if (!r.status_reasons.empty()) {
