@@ -199,6 +199,18 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
+std::string python3_command() { return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3"; }
+
+bool refuse_non_empty_output(const std::string& out, const std::string& what) {
+  std::error_code ec;
+  if (!fs::is_directory(out, ec) || fs::is_empty(out, ec)) return false;
+  std::fprintf(stderr,
+               "rotorlab: error: output directory '%s' is not empty; choose a new -o DIR, or pass --force to replace "
+               "an earlier %s's outputs there\n",
+               out.c_str(), what.c_str());
+  return true;
+}
+
 std::string tools_dir() {
   if (const char* e = std::getenv("ROTORLAB_TOOLS_DIR")) return e;
   std::error_code ec;
@@ -253,16 +265,7 @@ int study_main(const std::vector<std::string>& args) {
   // The study owns DIR: a non-empty one is refused unless --force, or unless it is asked to rerun
   // one variant (--only) or only to rewrite the report (--report-only); its runs then replace
   // their own earlier outputs.
-  {
-    std::error_code ec;
-    if (!force && only.empty() && !report_only && fs::is_directory(out, ec) && !fs::is_empty(out, ec)) {
-      std::fprintf(stderr,
-                   "rotorlab: error: output directory '%s' is not empty; choose a new -o DIR, or pass --force "
-                   "to replace an earlier study's outputs there\n",
-                   out.c_str());
-      return 2;
-    }
-  }
+  if (!force && only.empty() && !report_only && refuse_non_empty_output(out, "study")) return 2;
   fs::create_directories(out);
   bool failed = false;
   if (!report_only) {
@@ -292,8 +295,7 @@ int study_main(const std::vector<std::string>& args) {
     std::fprintf(stderr, "rotorlab: error: report script not found: %s (set ROTORLAB_TOOLS_DIR)\n", script.c_str());
     return 1;
   }
-  const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string cmd = py + " " + shell_quote(script) + " " + shell_quote(man) + (quiet ? " --quiet" : "");
+  const std::string cmd = python3_command() + " " + shell_quote(script) + " " + shell_quote(man) + (quiet ? " --quiet" : "");
   const int rc = std::system(cmd.c_str());
   if (rc != 0) {
     std::fprintf(stderr, "rotorlab: error: the report script failed (%s)\n", cmd.c_str());

@@ -38,4 +38,11 @@ std::string tools_dir();
 /// `s` quoted for /bin/sh (single quotes).
 std::string shell_quote(const std::string& s);
 
+/// Debian's /usr/bin/python3 (matplotlib, numpy) when present, else `python3` from PATH.
+std::string python3_command();
+
+/// A study or sweep owns its output directory: when `out` is a non-empty directory, prints
+/// "output directory 'OUT' is not empty; ... an earlier WHAT's outputs there" and returns true.
+bool refuse_non_empty_output(const std::string& out, const std::string& what);
+
 }  // namespace rotorlab

@@ -240,15 +240,9 @@ int sweep_main(const std::vector<std::string>& args) {
     return 2;
   }
   const Sweep s = read_sweep(file);  // ConfigError: exit 2 in cli_main
+  if (!force && refuse_non_empty_output(out, "sweep")) return 2;
   {
     std::error_code ec;
-    if (!force && fs::is_directory(out, ec) && !fs::is_empty(out, ec)) {
-      std::fprintf(stderr,
-                   "rotorlab: error: output directory '%s' is not empty; choose a new -o DIR, or pass --force to "
-                   "replace an earlier sweep's outputs there\n",
-                   out.c_str());
-      return 2;
-    }
     fs::remove_all(fs::path(out) / "points", ec);
     fs::create_directories(fs::path(out) / "points");
   }
@@ -352,8 +346,7 @@ int sweep_main(const std::vector<std::string>& args) {
                table.c_str());
   if (!s.plot_x.empty()) {
     const std::string script = (fs::path(tools_dir()) / "sweep_plot.py").string();
-    const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    std::string cmd = py + " " + shell_quote(script) + " " + shell_quote(table) + " --x " + shell_quote(s.plot_x) +
+    std::string cmd = python3_command() + " " + shell_quote(script) + " " + shell_quote(table) + " --x " + shell_quote(s.plot_x) +
                       " -o " + shell_quote((fs::path(out) / "sweep.png").string());
     for (const auto& y : s.plot_y) cmd += " --y " + shell_quote(y);
     for (const auto& k : s.keys)
