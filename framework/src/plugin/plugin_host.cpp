@@ -59,14 +59,11 @@ std::string fingerprint_difference(const std::string& plugin, const std::string&
 // The dynamic loader writes every relocation at its r_offset before any code of the library runs:
 // each must lie in one of the library's own writable loadable segments (a corrupt entry had made
 // dlopen write into another library's memory: SIGSEGV), and name a symbol of its .dynsym.
-template <class Bad>
-void check_relocations(int fd, off_t size, const std::vector<Elf64_Phdr>& loads, const Elf64_Phdr& dyn,
+// `pread_all(buf, n, off)` reads n bytes at off of the file, false when they are not all inside it.
+template <class Read, class Bad>
+void check_relocations(const Read& pread_all, const std::vector<Elf64_Phdr>& loads, const Elf64_Phdr& dyn,
                        const Elf64_Ehdr& eh, const Bad& bad) {
   if (dyn.p_type != PT_DYNAMIC) return;
-  auto pread_all = [&](void* buf, std::size_t n, std::uint64_t off) {
-    return off <= static_cast<std::uint64_t>(size) && n <= static_cast<std::uint64_t>(size) - off &&
-           ::pread(fd, buf, n, static_cast<off_t>(off)) == static_cast<ssize_t>(n);
-  };
   auto file_offset = [&](std::uint64_t vaddr, std::uint64_t len, std::uint64_t& off) {
     for (const auto& l : loads)
       if (vaddr >= l.p_vaddr && len <= l.p_filesz && vaddr - l.p_vaddr <= l.p_filesz - len) {
@@ -134,12 +131,17 @@ void inspect_library_file(const std::string& file) {
     throw Error("cannot load plugin library '" + file + "': not a regular file");
   const off_t size = st.st_size;
   auto bad = [&](const std::string& why) { return Error("cannot load plugin library '" + file + "': " + why); };
+  auto inside = [&](std::uint64_t off, std::uint64_t n) {
+    return off <= static_cast<std::uint64_t>(size) && n <= static_cast<std::uint64_t>(size) - off;
+  };
+  auto pread_all = [&](void* buf, std::size_t n, std::uint64_t off) {
+    return inside(off, n) && ::pread(fd, buf, n, static_cast<off_t>(off)) == static_cast<ssize_t>(n);
+  };
   auto read_at = [&](void* buf, std::size_t n, std::uint64_t off, const char* what) {
-    if (off > static_cast<std::uint64_t>(size) || n > static_cast<std::uint64_t>(size) - off)
+    if (!inside(off, n))
       throw bad(std::string("truncated or corrupt ELF file (") + what + " beyond its " + std::to_string(size) +
                 " bytes)");
-    if (::pread(fd, buf, n, static_cast<off_t>(off)) != static_cast<ssize_t>(n))
-      throw bad(std::string("cannot read its ") + what + ": " + std::strerror(errno));
+    if (!pread_all(buf, n, off)) throw bad(std::string("cannot read its ") + what + ": " + std::strerror(errno));
   };
   Elf64_Ehdr eh{};
   if (size < static_cast<off_t>(sizeof eh)) throw bad("not an ELF shared library (" + std::to_string(size) + " bytes)");
@@ -164,7 +166,7 @@ void inspect_library_file(const std::string& file) {
     if (ph.p_type == PT_LOAD) loads.push_back(ph);
     if (ph.p_type == PT_DYNAMIC) dynamic = ph;
   }
-  check_relocations(fd, size, loads, dynamic, eh, bad);
+  check_relocations(pread_all, loads, dynamic, eh, bad);
   const char* kNoNote = "'%s' is not a rotorlab plugin (no " ROTORLAB_PLUGIN_NOTE_SECTION
                         " section: a library built before plugin ABI 7 has none; rebuild it)";
   auto no_note = [&] {
