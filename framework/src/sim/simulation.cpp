@@ -552,7 +552,7 @@ void assess_result(const CaseConfig& cfg, const std::vector<RotorSetup>& rotors,
     const RotorSetup& su = rotors[i];
     const double own = basis.force_scale() / (cfg.flight.density * kPi * su.radius * su.radius *
                                               su.tip_speed() * su.tip_speed());
-    const double loading = std::abs(c.cf.head<3>().norm()) * own / su.solidity();
+    const double loading = c.cf.head<3>().norm() * own / su.solidity();
     if (su.solidity() > 0 && su.tip_speed() > 0 && !(loading <= 1.0))
       set("implausible", "rotor '" + c.name + "': blade loading |C_F|/sigma = " + num(loading) +
                              " on its own basis is above 1 (a mean section lift coefficient of about 6 |C_F|/sigma)");
