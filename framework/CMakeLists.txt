@@ -2,6 +2,7 @@
 set(ROTORLAB_KERNEL_SOURCES
   src/config/config_node.cpp
   src/config/yaml_loader.cpp
+  src/config/presets.cpp
   src/config/params.cpp
   src/config/diagnostics.cpp
   src/config/case_config.cpp
@@ -18,6 +19,8 @@ set(ROTORLAB_KERNEL_SOURCES
   src/app/describe.cpp
 )
 set(ROTORLAB_KERNEL_TESTS "")
+set_source_files_properties(src/config/presets.cpp PROPERTIES
+  COMPILE_DEFINITIONS "ROTORLAB_PRESETS_DIR=\"${PROJECT_SOURCE_DIR}/configs/presets\"")
 # Fast Biot–Savart summation (issue 4) keeps its own source list.
 include(${CMAKE_CURRENT_SOURCE_DIR}/src/velocity/velocity.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/src/study/study.cmake OPTIONAL)

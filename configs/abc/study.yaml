@@ -4,7 +4,8 @@
 # Each case's own `quick:` block (coarser blades and panels) applies with --quick.
 #
 # Wake model: the prescribed rigid skewed-helix wake (plugin wake_prescribed), swapped in by the
-# `set:` lines of each variant (the cases themselves use uniform_inflow; study_uniform_inflow.yaml
+# `unset:` and `set:` lines of each variant (a new wake block, not a model switch: the prescribed
+# wake's preset would make the blades weissinger_l; the cases themselves use uniform_inflow; study_uniform_inflow.yaml
 # runs them as they are, in about a minute). The skewed wake matters here: uniform inflow puts
 # downwash on the whole slab under the disk, i.e. on the nose, whereas at μ = 0.15 the skewed
 # wake passes over the nose and meets the rear fuselage and the tailplane (study §4.4), which is
@@ -23,6 +24,7 @@ variants:
   - name: isolated_rotor
     label: "Isolated main rotor"
     case: isolated_rotor.yaml
+    unset: [wake]
     set: ["wake.type=prescribed_wake", "wake.revolutions=1.5", "blade.tip_loss=none", "trim.tolerance=2.0e-5", "trim.average_revs=4", "time.average_revs=4", "time.revolutions=40",
           "vehicle.initial_controls_deg=[4.82, -0.15, 0.08, 0.66]",
           # the isolated rotor's 4-rev means scatter more (4.5e-5 in CFz): average 8 revolutions
@@ -31,12 +33,14 @@ variants:
   - name: rotor_propulsor
     label: "Main rotor + propulsor"
     case: rotor_propulsor.yaml
+    unset: [wake]
     set: ["wake.type=prescribed_wake", "wake.revolutions=1.5", "blade.tip_loss=none", "trim.tolerance=2.0e-5", "trim.average_revs=4", "time.average_revs=4", "time.revolutions=40",
           "vehicle.initial_controls_deg=[4.79, -0.23, 0.10, 0.64, 7.4]",
           "trim.gain=[[0.00423, 2.964, -0.009865, 0.0169, 0.02868], [0.09127, 0.003486, 1.802, -0.007516, -40.71], [0.2655, 0.009997, 4.889, 0.04348, 16.8], [-1.58, -0.04761, 0.04293, -5.639, -0.05698], [-20.87, -0.7933, -0.01171, 0.01089, -0.1504]]"]
   - name: full
     label: "Full configuration"
     case: full.yaml
+    unset: [wake]
     set: ["wake.type=prescribed_wake", "wake.revolutions=1.5", "blade.tip_loss=none", "trim.tolerance=2.0e-5", "trim.average_revs=4", "time.average_revs=4", "time.revolutions=40",
           "vehicle.initial_controls_deg=[5.25, -0.41, 0.13, 1.31, 8.64]",
           "bodies.fuselage.average_start=6.0870",   # C'_p statistics: last 5 of 40 revolutions

@@ -99,13 +99,15 @@ TEST(CoaxialForwardPrescribed, RunsAndWritesBothRotorsFilaments) {
 // induced flow is an upwash (a propulsor tip near its own tip vortex and the main-rotor wake) it
 // runs away: with `tip_loss: prandtl` the propulsor's outermost strip saw inflow λ down to −5.7
 // (−1350 m/s), α ≈ 60°, and the shaft power was negative (C_P −2.1e-4) at C_T ≈ 0. With
-// `tip_loss: none` (the study's set line): C_P +5.3e-5, C_T +2.6e-4, λ ≥ −0.46.
+// `tip_loss: none` (the study's set line): C_P +5.3e-5, C_T +2.6e-4, λ ≥ −0.46. `--unset wake`
+// first: a new wake block is not a model switch, so the prescribed wake's preset (which would make
+// the blades weissinger_l) does not apply.
 TEST(AbcPropulsorPrescribed, PrandtlTipLossDoubleCountsResolvedTipVortices) {
   const std::string dir = (std::filesystem::temp_directory_path() / "rotorlab_it_abc_prop_tiploss").string();
   std::filesystem::remove_all(dir);
   const RunOutput r = run_rotorlab(
       {"run", kSrc + "/configs/abc/rotor_propulsor.yaml", "-o", dir, "--quiet", "--quick",
-       "--set", "wake.type=prescribed_wake", "--set", "wake.revolutions=1.5", "--set", "blade.tip_loss=none",
+       "--unset", "wake", "--set", "wake={type: prescribed_wake, revolutions: 1.5}", "--set", "blade.tip_loss=none",
        "--set", "trim={type: fixed_controls}", "--set", "time.revolutions=4",
        "--set", "vehicle.initial_controls_deg=[5.186, -0.298, 0.063, 1.075, 8.499]"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

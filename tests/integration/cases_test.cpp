@@ -234,3 +234,20 @@ TEST(Coupling, RotorOrderInTheYamlDoesNotChangeTheResult) {
       EXPECT_LE(std::abs(a - b), 1e-6 * std::max(std::abs(a), 1e-3)) << rotor << "." << key << ": " << a << " vs " << b;
     }
 }
+
+// Issue 18 acceptance: the resolving wakes swapped in by --set wake.type=... on the shipped
+// Caradonna–Tung case (blade_element, uniform inflow) run through their presets
+// (configs/presets/wake: both switch the blade model to weissinger_l) and give C_T within 10 % of
+// the measured 0.00459 (NASA TM-81232), with status ok.
+class WakeSwap : public testing::TestWithParam<std::string> {};
+TEST_P(WakeSwap, CaradonnaTungThrustWithin10Percent) {
+  const RunOutput r = run_case(kCT, {"wake.type=" + GetParam()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double ct = summary_value(r.dir, "rotor", "CT");
+  EXPECT_NEAR(ct / 0.00459, 1.0, 0.10) << "CT = " << ct;
+  const std::string summary = read_file(r.dir + "/summary.json");
+  EXPECT_NE(summary.find("\"status\": \"ok\""), std::string::npos);
+  EXPECT_EQ(summary.find("\"wake.induced_power_factor\""), std::string::npos);  // fitted for the old wake
+  EXPECT_NE(read_file(r.dir + "/config.yaml").find("type: weissinger_l"), std::string::npos);
+}
+INSTANTIATE_TEST_SUITE_P(Presets, WakeSwap, testing::Values("prescribed_wake", "vtm"));

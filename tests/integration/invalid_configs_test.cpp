@@ -151,20 +151,46 @@ TEST(CommandLine, EveryCommandAnswersHelp) {
   }
 }
 
-// --unset deletes a key of the composed case before the --set values, so a blade model can be
-// swapped without the old model's keys (blade.stations is blade_element's); an absent path is an
-// error naming it.
-TEST(CommandLine, UnsetDropsAKeyAndNamesAnAbsentOne) {
+// --set blade.type=NEW switches the model: the old type's keys are dropped with a note (stations
+// is blade_element's) and the wake's preset for the new blade applies. --unset deletes a key of the
+// composed case, with its fitted: entry; an absent path is an error naming it.
+TEST(CommandLine, TypeSwitchAndUnsetDropKeysWithANote) {
   const std::string ct = "configs/validation/caradonna_tung_hover.yaml";
   RunOutput r = run_rotorlab({"check", ct, "--set", "blade.type=weissinger_l"});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("blade.stations: unknown key"), std::string::npos) << r.err;
-  r = run_rotorlab({"check", ct, "--set", "blade.type=weissinger_l", "--unset", "blade.stations"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("[rotorlab] note: --set blade.type=weissinger_l: replaces blade_element; dropped its keys "
+                       "blade.stations\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("(weissinger_l) sets blade.near_wake_deg, blade.near_wake_closure\n"), std::string::npos) << r.err;
+  r = run_rotorlab({"check", ct, "--unset", "wake.induced_power_factor"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("[rotorlab] note: fitted entry wake.induced_power_factor no longer applies: --unset removed it"),
+            std::string::npos)
+      << r.err;
   r = run_rotorlab({"check", ct, "--unset", "blade.statoins"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("<command line --unset #1>:1:1: error: blade.statoins: nothing to unset: the composed case "
                        "has no such key"),
             std::string::npos)
       << r.err;
+}
+
+// Every shipped case accepts each wake model by --set wake.type=...: the old wake's keys go and
+// the new wake's preset for the case's blade model makes a valid case (configs/presets/wake).
+TEST(CommandLine, EveryShippedCaseTakesEachWakeModel) {
+  int checked = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator("configs")) {
+    const std::string f = e.path().string(), name = e.path().filename().string();
+    if (e.path().extension() != ".yaml" || f.find("/invalid/") != std::string::npos ||
+        f.find("/presets/") != std::string::npos || f.find("/sweeps/") != std::string::npos ||
+        name.rfind("study", 0) == 0 || name.rfind("part_", 0) == 0 || name == "wake_comparison.yaml")
+      continue;
+    for (const std::string w : {"uniform_inflow", "prescribed_wake", "vtm"}) {
+      const RunOutput r = run_rotorlab({"check", f, "--set", "wake.type=" + w});
+      EXPECT_EQ(r.exit_code, 0) << f << " with " << w << ": " << r.err;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 3 * 17);  // the 17 case files under configs/
 }

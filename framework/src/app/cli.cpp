@@ -187,9 +187,12 @@ ConfigNode compose_case(const CaseArgs& a, std::vector<std::string>* applied_out
       applied = sets;
     }
   }
-  apply_unsets(root, a.unsets);
+  std::vector<std::string> notes;
+  apply_unsets(root, a.unsets, &notes);
   for (const auto& u : a.unsets) applied.push_back("unset " + u);
-  apply_overrides(root, a.sets);
+  apply_overrides(root, a.sets, &notes);
+  if (!a.quiet)
+    for (const auto& n : notes) std::fprintf(stderr, "[rotorlab] note: %s\n", n.c_str());
   if (applied_out) *applied_out = std::move(applied);
   return root;
 }

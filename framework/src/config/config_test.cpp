@@ -277,3 +277,72 @@ TEST(Yaml, ExtendsAndRemoveOfTheWrongTypeAreErrors) {
   EXPECT_EQ(message("remove: {a: 1}\n"), "remove: expected a dotted path or a list of them");
   EXPECT_EQ(message("remove: [[a]]\n"), "remove: expected a dotted path");
 }
+
+// A model switch by --set (presets.hpp) on a case with a fitted wake key and a per-rotor blade
+// block, with a preset folder of one file.
+TEST(ModelSwitch, DropsTheOldKeysAppliesThePresetAndLetsLaterSetsWin) {
+  const fs::path d = scratch("switch");
+  fs::create_directories(d / "presets" / "wake");
+  write(d / "presets" / "wake" / "w2.yaml",
+        "b1:\n  note: switch the blade\n  blade: {type: b2, extent: 60}\n  wake: {depth: 3, width: 4}\n"
+        "  fitted: {wake.width: {experiment: E}}\n");
+  write(d / "case.yaml",
+        "rotors:\n  r: {blade: {stations: 12}}\n  s: {blade: {type: b3, q: 1}}\nblade: {type: b1, stations: 40}\n"
+        "wake: {type: w1, kappa: 1.15}\nfitted:\n  wake.kappa: {experiment: E}\n  rotors.s.blade.q: {experiment: E}\n");
+  ::setenv("ROTORLAB_PRESETS_DIR", (d / "presets").c_str(), 1);
+  ConfigNode root = load_case((d / "case.yaml").string());
+  std::vector<std::string> notes;
+  apply_overrides(root, {"wake.type=w2", "wake.depth=7"}, &notes);
+  ::unsetenv("ROTORLAB_PRESETS_DIR");
+  EXPECT_EQ(root.at_path("wake")->to_yaml(), "type: w2\ndepth: 7\nwidth: 4\n");
+  EXPECT_EQ(root.at_path("blade")->to_yaml(), "type: b2\nextent: 60\n");
+  EXPECT_TRUE(root.at_path("rotors.r.blade")->map.empty());       // inherited keys of b1 dropped
+  EXPECT_EQ(root.at_path("rotors.s.blade.q")->scalar, "1");       // its own model: kept
+  EXPECT_EQ(root.at_path("fitted.wake.kappa"), nullptr);
+  EXPECT_EQ(root.find("fitted")->map.size(), 2u);                  // rotors.s.blade.q and the preset's
+  EXPECT_EQ(root.find("fitted")->map[1].key, "wake.width");
+  ASSERT_EQ(notes.size(), 7u);
+  EXPECT_EQ(notes[0], "--set wake.type=w2: replaces w1; dropped its keys wake.kappa");
+  EXPECT_EQ(notes[2], "switch the blade");
+  EXPECT_EQ(notes[4], "dropped rotors.r.blade.{stations}: keys of the blade model switched away from");
+}
+
+TEST(ModelSwitch, TheSameTypeOrAMissingPresetChangesOnlyWhatWasSet) {
+  const fs::path d = scratch("switch_same");
+  write(d / "case.yaml", "blade: {type: b1, stations: 40}\nwake: {type: w1, kappa: 1.15}\n");
+  ::setenv("ROTORLAB_PRESETS_DIR", (d / "none").c_str(), 1);
+  ConfigNode root = load_case((d / "case.yaml").string());
+  std::vector<std::string> notes;
+  apply_overrides(root, {"wake.type=w1", "blade.type=b9"}, &notes);
+  ::unsetenv("ROTORLAB_PRESETS_DIR");
+  EXPECT_EQ(root.at_path("wake.kappa")->scalar, "1.15");
+  EXPECT_EQ(root.at_path("blade")->to_yaml(), "type: b9\n");
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_EQ(notes[1], "no preset file " + (d / "none" / "wake" / "w1.yaml").string() +
+                          " for the w1 wake; only the type changed");
+}
+
+// The user's own blade choice stands against a preset that would change it; --unset first makes
+// a new block, not a switch.
+TEST(ModelSwitch, APresetNeverOverridesTheTypeTheUserChoseAndANewBlockIsNoSwitch) {
+  const fs::path d = scratch("switch_user");
+  fs::create_directories(d / "presets" / "wake");
+  write(d / "presets" / "wake" / "w2.yaml", "b1:\n  blade: {type: b2}\n  wake: {depth: 3}\n");
+  write(d / "case.yaml", "blade: {type: b2, extent: 60}\nwake: {type: w2, kappa: 1.15}\n");
+  ::setenv("ROTORLAB_PRESETS_DIR", (d / "presets").c_str(), 1);
+  ConfigNode root = load_case((d / "case.yaml").string());
+  std::vector<std::string> notes;
+  apply_overrides(root, {"blade.type=b1"}, &notes);
+  EXPECT_EQ(root.at_path("blade")->to_yaml(), "type: b1\n");
+  EXPECT_EQ(root.at_path("wake.depth")->scalar, "3");
+  ASSERT_EQ(notes.size(), 3u);
+  EXPECT_EQ(notes[1], "preset " + (d / "presets" / "wake" / "w2.yaml").string() +
+                          " (b1) would make blade.type b2; not applied: blade.type was set on the command line");
+  ConfigNode fresh = load_case((d / "case.yaml").string());
+  notes.clear();
+  apply_unsets(fresh, {"wake"}, &notes);
+  apply_overrides(fresh, {"wake.type=w3"}, &notes);
+  ::unsetenv("ROTORLAB_PRESETS_DIR");
+  EXPECT_EQ(fresh.at_path("wake")->to_yaml(), "type: w3\n");
+  EXPECT_TRUE(notes.empty());
+}

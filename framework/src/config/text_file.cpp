@@ -3,6 +3,7 @@
 #include <rotorlab/error.hpp>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -32,6 +33,14 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes, const
   }
   if (in.bad()) fail(std::strerror(errno));
   return text;
+}
+
+std::string shipped_dir(const char* env_var, const char* build_tree, const std::string& installed) {
+  if (const char* e = std::getenv(env_var)) return e;
+  std::error_code ec;
+  if (build_tree && fs::is_directory(build_tree, ec)) return build_tree;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return (exe.parent_path().parent_path() / "share" / "rotorlab" / installed).string();
 }
 
 }  // namespace rotorlab

@@ -19,4 +19,9 @@ inline constexpr std::size_t kMaxAirfoilBytes = std::size_t(16) << 20;
 /// "larger than the limit of N bytes").
 ROTORLAB_API std::string read_text_file(const std::string& path, std::size_t max_bytes, const std::string& what);
 
+/// A folder of shipped files (tools, presets): $`env_var` when set, else `build_tree` when it is a
+/// folder (the source tree the build came from; may be null), else `installed` below the
+/// installation prefix of the running executable (<prefix>/share/rotorlab/...).
+ROTORLAB_API std::string shipped_dir(const char* env_var, const char* build_tree, const std::string& installed);
+
 }  // namespace rotorlab

@@ -1,5 +1,6 @@
 #include "config/yaml_loader.hpp"
 
+#include "config/presets.hpp"
 #include "config/text_file.hpp"
 
 #include <yaml-cpp/eventhandler.h>
@@ -208,8 +209,9 @@ ConfigNode load_case(const std::string& path) {
   return load_recursive(path, stack, SourceLocation{});
 }
 
-void apply_unsets(ConfigNode& root, const std::vector<std::string>& paths) {
+void apply_unsets(ConfigNode& root, const std::vector<std::string>& paths, std::vector<std::string>* notes) {
   std::vector<Diagnostic> diags;
+  std::vector<std::string> dropped;
   for (std::size_t k = 0; k < paths.size(); ++k) {
     const SourceLocation loc{"<command line --unset #" + std::to_string(k + 1) + ">", 1, 1};
     std::vector<std::string> parts = split_path(paths[k]);
@@ -218,12 +220,16 @@ void apply_unsets(ConfigNode& root, const std::vector<std::string>& paths) {
     if (parts.empty() || !parent || !parent->is_map() || !parent->erase(parts.back()))
       diags.push_back(Diagnostic{loc, paths[k], "nothing to unset: the composed case has no such key",
                                  "--unset takes a dotted path of the case, e.g. --unset blade.stations"});
+    else
+      drop_fitted_entries(root, paths[k], "--unset removed it", dropped);
   }
+  if (notes) notes->insert(notes->end(), dropped.begin(), dropped.end());
   if (!diags.empty()) throw ConfigError(diags);
 }
 
-void apply_overrides(ConfigNode& root, const std::vector<std::string>& sets) {
+void apply_overrides(ConfigNode& root, const std::vector<std::string>& sets, std::vector<std::string>* notes) {
   std::vector<Diagnostic> diags;
+  std::vector<std::string> switch_notes;
   int index = 0;
   for (const auto& s : sets) {
     ++index;
@@ -266,8 +272,43 @@ void apply_overrides(ConfigNode& root, const std::vector<std::string>& sets) {
       }
       n = c;
     }
-    if (ok) n->set(parts.back(), value, loc);
+    if (!ok) continue;
+    // A model switch (presets.hpp): the block's type changes, by `block.type=NEW` or by a whole
+    // block `block={type: NEW, ...}`.
+    std::string block;
+    std::vector<std::string> given;
+    ConfigNode* existing = n->find(parts.back());
+    if (parts.back() == "type" && parts.size() >= 2 && value.is_scalar()) {
+      const ConfigNode* old = n->find("type");
+      if (old && old->is_scalar() && old->scalar != value.scalar) {
+        for (std::size_t i = 0; i + 1 < parts.size(); ++i) block += (i ? "." : "") + parts[i];
+        const std::string was = old->scalar;
+        const std::vector<std::string> dropped = reset_model_block(*n, loc);
+        std::string msg = "--set " + block + ".type=" + value.scalar + ": replaces " + was;
+        if (!dropped.empty()) {
+          msg += "; dropped its keys";
+          for (const auto& d : dropped) msg += " " + block + "." + d;
+        }
+        switch_notes.push_back(msg);
+      }
+    } else if (value.is_map() && existing && existing->is_map()) {
+      const ConfigNode* old = existing->find("type");
+      const ConfigNode* now = value.find("type");
+      if (old && now && old->is_scalar() && now->is_scalar() && old->scalar != now->scalar) {
+        block = path;
+        for (const auto& e : value.map) given.push_back(e.key);
+        switch_notes.push_back("--set " + path + "={type: " + now->scalar + ", ...}: replaces " + old->scalar);
+      }
+    }
+    n->set(parts.back(), value, loc);
+    if (block.empty()) continue;
+    try {
+      after_model_switch(root, block, loc, given, switch_notes);
+    } catch (const ConfigError& e) {
+      diags.insert(diags.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
   }
+  if (notes) notes->insert(notes->end(), switch_notes.begin(), switch_notes.end());
   if (!diags.empty()) throw ConfigError(diags);
 }
 

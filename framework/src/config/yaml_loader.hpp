@@ -31,9 +31,13 @@ ROTORLAB_API ConfigNode parse_yaml(const std::string& text, const std::string& f
 ROTORLAB_API ConfigNode read_yaml_file(const std::string& path);
 /// Reads a case with its `extends` chain and `remove` lists applied.
 ROTORLAB_API ConfigNode load_case(const std::string& path);
-/// Applies "path=value" overrides; `arg_index` numbers them in messages.
-ROTORLAB_API void apply_overrides(ConfigNode& root, const std::vector<std::string>& sets);
-/// Deletes each dotted path (`--unset`) from `root`; ConfigError naming any path that is absent.
-ROTORLAB_API void apply_unsets(ConfigNode& root, const std::vector<std::string>& paths);
+/// Applies "path=value" overrides, numbered in messages. A value that changes a model block's type
+/// is a model switch (presets.hpp); what it dropped and applied is appended to `notes`.
+ROTORLAB_API void apply_overrides(ConfigNode& root, const std::vector<std::string>& sets,
+                                  std::vector<std::string>* notes = nullptr);
+/// Deletes each dotted path (`--unset`) from `root`, with the `fitted:` entries at or below it
+/// (noted in `notes`); ConfigError naming any path that is absent.
+ROTORLAB_API void apply_unsets(ConfigNode& root, const std::vector<std::string>& paths,
+                               std::vector<std::string>* notes = nullptr);
 
 }  // namespace rotorlab

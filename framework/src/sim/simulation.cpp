@@ -142,6 +142,14 @@ struct Simulation::Impl {
       surfaces.push_back(host.create<LiftingSurface>(*cfg.rotors[i].blade.entry, cfg.rotors[i].blade.params, services));
       surfaces.back()->initialize(setups[i], cfg.flight);
       setups[i].near_wake = surfaces.back()->near_wake();
+      if (wake && count_transit && setups[i].near_wake.extent <= 0.0)
+        cfg.rotors[i].blade.params.fail(
+            "type",
+            "the " + cfg.wake.entry->type + " wake takes its vorticity from the rows a blade model's near lattice "
+                "releases, and " + cfg.rotors[i].blade.entry->type + " keeps no near lattice: the rotor would feel no "
+                "induced velocity",
+            "use a lifting line that releases its wake: blade: {type: weissinger_l, near_wake_closure: closed} "
+            "(configs/presets/wake/" + cfg.wake.entry->type + ".yaml)");
       if (wake && setups[i].near_wake.extent > 0.0) {
         const WakeModel::Closure need = wake->required_closure();
         const bool closed = setups[i].near_wake.closed;

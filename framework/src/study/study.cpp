@@ -2,6 +2,7 @@
 
 #include "app/cli.hpp"
 #include "config/diagnostics.hpp"
+#include "config/text_file.hpp"
 #include "config/yaml_loader.hpp"
 #include "output/json_writer.hpp"
 #include "output/output_writer.hpp"
@@ -21,6 +22,7 @@ const char* kStudyUsage =
 
 struct Variant {
   std::string name, label, file;  // file: absolute case path
+  std::vector<std::string> unsets;  ///< --unset paths, before the sets
   std::vector<std::string> sets;
   int exit_code = -1;             // -1: not run by this invocation
 };
@@ -80,7 +82,7 @@ Study read_study(const std::string& file) {
         d.push_back(Diagnostic{v.loc, path, "expected {name, case, label, set}", ""});
         continue;
       }
-      check_keys(v, path, {"name", "label", "case", "set"}, d);
+      check_keys(v, path, {"name", "label", "case", "unset", "set"}, d);
       Variant var;
       const ConfigNode* n = v.find("name");
       const ConfigNode* c = v.find("case");
@@ -102,6 +104,7 @@ Study read_study(const std::string& file) {
       }
       const ConfigNode* l = v.find("label");
       var.label = l && l->is_scalar() ? l->scalar : var.name;
+      if (const ConfigNode* us = v.find("unset")) var.unsets = scalars(*us, path + ".unset", d);
       if (const ConfigNode* st = v.find("set")) var.sets = scalars(*st, path + ".set", d);
       s.variants.push_back(var);
     }
@@ -158,6 +161,9 @@ std::string manifest(const Study& s, const std::string& out, bool quick) {
     j.value("label", v.label);
     j.value("case", v.file);
     j.value("dir", (fs::path(out) / v.name).string());
+    j.begin_array("unset");
+    for (const auto& x : v.unsets) j.value("", x);
+    j.end_array();
     j.begin_array("set");
     for (const auto& x : v.sets) j.value("", x);
     j.end_array();
@@ -212,13 +218,11 @@ bool refuse_non_empty_output(const std::string& out, const std::string& what) {
 }
 
 std::string tools_dir() {
-  if (const char* e = std::getenv("ROTORLAB_TOOLS_DIR")) return e;
-  std::error_code ec;
 #ifdef ROTORLAB_TOOLS_DIR
-  if (fs::is_directory(ROTORLAB_TOOLS_DIR, ec)) return ROTORLAB_TOOLS_DIR;
+  return shipped_dir("ROTORLAB_TOOLS_DIR", ROTORLAB_TOOLS_DIR, "tools");
+#else
+  return shipped_dir("ROTORLAB_TOOLS_DIR", nullptr, "tools");
 #endif
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return (exe.parent_path().parent_path() / "share" / "rotorlab" / "tools").string();
 }
 
 int study_main(const std::vector<std::string>& args) {
@@ -273,6 +277,7 @@ int study_main(const std::vector<std::string>& args) {
       Variant& v = s.variants[k];
       if (!only.empty() && v.name != only) continue;
       std::vector<std::string> run{"run", v.file, "-o", (fs::path(out) / v.name).string(), "--force"};
+      for (const auto& x : v.unsets) run.push_back("--unset"), run.push_back(x);
       for (const auto& x : v.sets) run.push_back("--set"), run.push_back(x);
       if (quick) {
         for (const auto& x : s.quick_sets) run.push_back("--set"), run.push_back(x);

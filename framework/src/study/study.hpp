@@ -13,7 +13,7 @@
 //   title: "..."                         # optional, report heading
 //   variants:                            # required, non-empty, unique names
 //     - {name: isolated_rotor, label: "Isolated main rotor", case: isolated_rotor.yaml,
-//        set: ["wake.relaxation=0.3"]}
+//        unset: [wake], set: ["wake.type=prescribed_wake"]}   # unset: --unset paths, before set
 //   differences: [[rotor_propulsor, full]]     # optional: maps of b − a
 //   report: {main_rotor: [upper, lower], propulsor: prop, body: fuselage,
 //            propulsor_revolutions: 17, main_revolutions: 4}   # optional
