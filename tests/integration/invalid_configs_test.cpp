@@ -102,13 +102,13 @@ TEST(Limits, AnEmptyAveragingWindowFailsTheRun) {
   fs::remove_all(dir);
 }
 
-// Issue 19: invalid UTF-8 in the case name had made summary.json invalid JSON.
-TEST(Summary, InvalidUtf8InTheNameIsEscaped) {
+// Invalid UTF-8 in the case name had made summary.json invalid JSON: the byte becomes U+FFFD.
+TEST(Summary, InvalidUtf8InTheNameIsReplaced) {
   const RunOutput r = run_case("configs/validation/caradonna_tung_hover.yaml",
                                {"name=a\xff" "b", "time.revolutions=1", "time.average_revs=1"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string s = read_file(r.dir + "/summary.json");
-  EXPECT_NE(s.find("\"name\": \"a\\ufffdb\""), std::string::npos) << s.substr(0, 200);
+  EXPECT_NE(s.find("\"name\": \"a\xef\xbf\xbd" "b\""), std::string::npos) << s.substr(0, 200);
   EXPECT_EQ(s.find('\xff'), std::string::npos);
   fs::remove_all(r.dir);
 }

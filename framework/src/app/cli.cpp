@@ -336,25 +336,31 @@ int cmd_bench_case(const std::vector<std::string>& args, PluginHost& host) {
   // Per reference revolution (or per run without rotors): the phases of the best run and the
   // wake's diagnostics (for the VTM, cell counts per level and its own time split).
   const double revs = cfg.time.revolutions > 0 ? cfg.time.revolutions : 1.0;
-  std::string phases, wake;
-  for (const auto& [name, v] : best_run.phases)
-    phases += (phases.empty() ? "" : ", ") + JsonWriter::escape(name) + ": " + std::to_string(v / revs);
-  for (const auto& [name, v] : best_run.wake)
-    wake += (wake.empty() ? "" : ", ") + JsonWriter::escape(name) + ": " + std::to_string(v);
   fs::remove_all(dir);
   std::sort(times.begin(), times.end());
   const double best = times.front(), median = times[times.size() / 2];
-  if (json)
-    std::printf("{\"case\": %s, \"steps\": %ld, \"repeat\": %d, \"threads\": %d, \"best_s\": %.6g, "
-                "\"median_s\": %.6g, \"steps_per_s\": %.6g, \"revolutions\": %.6g, "
-                "\"phase_s_per_revolution\": {%s}, \"wake\": {%s}}\n",
-                JsonWriter::escape(a.file).c_str(), cfg.time.steps, repeat, omp_get_max_threads(), best, median,
-                cfg.time.steps / best, revs, phases.c_str(), wake.c_str());
-  else
+  if (json) {
+    JsonWriter j;
+    j.begin_object().value("case", a.file).value("steps", cfg.time.steps).value("repeat", repeat);
+    j.value("threads", omp_get_max_threads()).value("best_s", best).value("median_s", median);
+    j.value("steps_per_s", cfg.time.steps / best).value("revolutions", revs);
+    j.begin_object("phase_s_per_revolution");
+    for (const auto& [name, v] : best_run.phases) j.value(name, v / revs);
+    j.end_object().begin_object("wake");
+    for (const auto& [name, v] : best_run.wake) j.value(name, v);
+    j.end_object().end_object();
+    std::fputs(j.str().c_str(), stdout);
+  } else {
+    std::string phases, wake;
+    for (const auto& [name, v] : best_run.phases)
+      phases += (phases.empty() ? "" : ", ") + name + ": " + std::to_string(v / revs);
+    for (const auto& [name, v] : best_run.wake)
+      wake += (wake.empty() ? "" : ", ") + name + ": " + std::to_string(v);
     std::printf("%s: %ld steps, best %.4g s, median %.4g s over %d runs (%.4g steps/s, %d threads)\n"
                 "  per revolution [s]: %s\n%s%s%s",
                 a.file.c_str(), cfg.time.steps, best, median, repeat, cfg.time.steps / best, omp_get_max_threads(),
                 phases.c_str(), wake.empty() ? "" : "  wake: ", wake.c_str(), wake.empty() ? "" : "\n");
+  }
   return 0;
 }
 

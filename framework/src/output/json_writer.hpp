@@ -1,14 +1,26 @@
-// json_writer.hpp (private) — a minimal JSON emitter (objects, arrays, numbers, strings).
+// json_writer.hpp (private) — builds a JSON document (summary.json, study.json, `describe --json`)
+// in the order it is written, on nlohmann::ordered_json (Debian nlohmann-json3-dev): nested
+// objects and arrays by begin_/end_ calls, values by key. Output: 2-space indentation, numbers
+// as the shortest text that reads back to the same double, non-finite numbers as null, and any
+// byte that starts no well-formed UTF-8 sequence replaced by U+FFFD (RFC 8259 §8.1: valid JSON).
 #pragma once
 #include <rotorlab/export.hpp>
 
+#include <memory>
 #include <string>
-#include <vector>
 
 namespace rotorlab {
 
 class ROTORLAB_API JsonWriter {
  public:
+  JsonWriter();
+  ~JsonWriter();
+  JsonWriter(const JsonWriter&) = delete;
+  JsonWriter& operator=(const JsonWriter&) = delete;
+
+  /// Opens an object or array: the document itself (first call, key ""), an array element
+  /// (key ""), or the value of `key` in the enclosing object. A key given twice in one object is
+  /// a programming error (std::logic_error): a reader would see only one of them.
   JsonWriter& begin_object(const std::string& key = "");
   JsonWriter& end_object();
   JsonWriter& begin_array(const std::string& key = "");
@@ -20,16 +32,14 @@ class ROTORLAB_API JsonWriter {
   JsonWriter& value(const std::string& key, const std::string& v);
   JsonWriter& value(const std::string& key, const char* v) { return value(key, std::string(v)); }
   JsonWriter& null(const std::string& key);
-  std::string str() const { return out_ + "\n"; }
-  /// A JSON string literal of `s`: quotes, backslashes and control characters escaped, and every
-  /// byte that starts no well-formed UTF-8 sequence replaced by the escape of U+FFFD (valid JSON).
+  /// The document as text, with a final newline.
+  std::string str() const;
+  /// A JSON string literal of `s`, as str() writes strings.
   static std::string escape(const std::string& s);
-  static std::string number(double v);
 
  private:
-  void prefix(const std::string& key);
-  std::string out_;
-  std::vector<bool> first_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace rotorlab
