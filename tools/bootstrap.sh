@@ -12,7 +12,7 @@ case "$mode" in run|test|build) ;; *) echo "usage: bash tools/bootstrap.sh run|t
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ROTORLAB_BUILD_DIR:-$root/build}
 
-packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev nlohmann-json3-dev
+packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy)
 # test mode also builds the libFuzzer targets with clang (tools/sanitize.sh)
 if [ "$mode" = test ]; then packages+=(clang-14 libclang-rt-14-dev libomp-14-dev); fi

@@ -9,6 +9,8 @@
 #include "sim/simulation.hpp"
 #include "output/json_writer.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <omp.h>
 #include <unistd.h>
 
@@ -90,36 +92,45 @@ void print_config_error(const ConfigError& e) {
 }
 
 // Parses run/check options. Returns "" or an error message.
-std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, CaseArgs& c, bool need_out) {
-  for (; i < a.size(); ++i) {
-    const std::string& s = a[i];
-    if (s == "-o" || s == "--output") {
-      if (++i >= a.size()) return "-o needs a directory";
-      c.out = a[i];
-    } else if (s == "--set") {
-      if (++i >= a.size()) return "--set needs path=value";
-      c.sets.push_back(a[i]);
-    } else if (s.rfind("--set=", 0) == 0) {
-      c.sets.push_back(s.substr(6));
-    } else if (s == "--unset") {
-      if (++i >= a.size()) return "--unset needs a path";
-      c.unsets.push_back(a[i]);
-    } else if (s == "--quick") {
-      c.quick = true;
-    } else if (s == "--quiet") {
-      c.quiet = true;
-    } else if (s == "--force" && need_out) {
-      c.force = true;
-    } else if (!s.empty() && s[0] == '-') {
-      return "unknown option '" + s + "'" +
-             std::string(need_out ? "; valid options: -o, --set, --unset, --quick, --quiet, --force, --help"
-                                  : "; valid options: --set, --unset, --quick, --help");
-    } else if (c.file.empty()) {
-      c.file = s;
-    } else {
-      return "unexpected argument '" + s + "'";
-    }
+// Parses `args[from...]` with a CLI11 app whose options the caller declared. Returns "" or the
+// message for usage_error: an unknown option names itself and `valid`, a missing value its option.
+std::string parse_cli(CLI::App& app, const std::vector<std::string>& args, std::size_t from, const std::string& valid) {
+  std::vector<std::string> rest(args.rbegin(), args.rend() - static_cast<std::ptrdiff_t>(std::min(from, args.size())));
+  try {
+    app.parse(rest);  // CLI11 takes the arguments in reverse order
+  } catch (const CLI::ExtrasError&) {
+    for (const auto& x : app.remaining())
+      if (!x.empty() && x[0] == '-') return "unknown option '" + x + "'; valid options: " + valid;
+    return "unexpected argument '" + app.remaining().front() + "'";
+  } catch (const CLI::ArgumentMismatch& e) {  // "--set: 1 required TEXT missing"
+    const std::string m = e.what();
+    return m.substr(0, m.find(':')) + " needs a value";
+  } catch (const CLI::ParseError& e) {
+    return e.what();
   }
+  return "";
+}
+
+// run/check/bench case options (CLI11). Returns "" or an error message.
+std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, CaseArgs& c, bool need_out) {
+  CLI::App app;
+  app.set_help_flag();
+  std::vector<std::string> positional;
+  app.add_option("CASE", positional);
+  if (need_out) app.add_option("-o,--output", c.out)->expected(1);
+  app.add_option("--set", c.sets)->expected(1)->allow_extra_args(false)->take_all();
+  app.add_option("--unset", c.unsets)->expected(1)->allow_extra_args(false)->take_all();
+  app.add_flag("--quick", c.quick);
+  if (need_out) {
+    app.add_flag("--quiet", c.quiet);
+    app.add_flag("--force", c.force);
+  }
+  const std::string err = parse_cli(app, a, i,
+                                    need_out ? "-o, --set, --unset, --quick, --quiet, --force, --help"
+                                             : "--set, --unset, --quick, --help");
+  if (!err.empty()) return err;
+  if (positional.size() > 1) return "unexpected argument '" + positional[1] + "'";
+  if (!positional.empty()) c.file = positional[0];
   if (c.file.empty()) return "missing CASE file";
   if (need_out && c.out.empty()) return "missing -o DIR";
   return "";
@@ -303,23 +314,21 @@ int cmd_bench_case(const std::vector<std::string>& args, PluginHost& host) {
   CaseArgs a;
   int repeat = 3;
   bool json = false;
-  std::vector<std::string> rest{"bench"};
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--repeat" && i + 1 < args.size()) {
-      try {
-        repeat = std::stoi(args[++i]);
-      } catch (...) {
-        repeat = 0;
-      }
-      if (repeat < 1) return usage_error("--repeat needs a positive integer");
-    } else if (args[i] == "--json") {
-      json = true;
-    } else {
-      rest.push_back(args[i]);
-    }
-  }
-  const std::string err = parse_case_args(rest, 1, a, false);
+  CLI::App app;
+  app.set_help_flag();
+  std::vector<std::string> positional;
+  app.add_option("CASE", positional);
+  app.add_option("--repeat", repeat)->expected(1)->check(CLI::PositiveNumber);
+  app.add_flag("--json", json);
+  app.add_option("--set", a.sets)->expected(1)->allow_extra_args(false)->take_all();
+  app.add_option("--unset", a.unsets)->expected(1)->allow_extra_args(false)->take_all();
+  app.add_flag("--quick", a.quick);
+  std::string err = parse_cli(app, args, 0, "--repeat, --json, --set, --unset, --quick, --help");
+  if (err.rfind("--repeat", 0) == 0) err = "--repeat needs a positive integer";
+  if (err.empty() && positional.size() != 1)
+    err = positional.empty() ? "missing CASE file" : "unexpected argument '" + positional[1] + "'";
   if (!err.empty()) return usage_error(err);
+  if (!positional.empty()) a.file = positional[0];
   host.load_default_paths();
   const std::string dir = (fs::temp_directory_path() / ("rotorlab_bench_" + std::to_string(::getpid()))).string();
   KernelServices services(dir, true, a.quick);
@@ -387,14 +396,16 @@ std::vector<std::pair<std::string, ParamSchema>> kernel_schemas() {
 int cmd_describe(const std::vector<std::string>& args, PluginHost& host) {
   DescribeFormat fmt = DescribeFormat::Text;
   std::string what;
-  bool all = false;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--markdown") fmt = DescribeFormat::Markdown;
-    else if (args[i] == "--json") fmt = DescribeFormat::Json;
-    else if (args[i] == "--all") all = true;
-    else if (args[i][0] == '-') return usage_error("unknown option '" + args[i] + "'; valid: --markdown, --json, --all");
-    else what = args[i];
-  }
+  bool all = false, markdown = false, as_json = false;
+  CLI::App app;
+  app.set_help_flag();
+  app.add_option("TYPE", what);
+  app.add_flag("--markdown", markdown);
+  app.add_flag("--json", as_json);
+  app.add_flag("--all", all);
+  if (const std::string err = parse_cli(app, args, 1, "--markdown, --json, --all"); !err.empty()) return usage_error(err);
+  if (markdown) fmt = DescribeFormat::Markdown;
+  if (as_json) fmt = DescribeFormat::Json;
   host.load_default_paths();
   if (all) {
     std::string out = fmt == DescribeFormat::Markdown
