@@ -1,6 +1,9 @@
 // velocity/bench_velocity.cpp — `rotorlab bench velocity` (see bench_velocity.hpp).
 #include "velocity/bench_velocity.hpp"
 
+#include "output/json_writer.hpp"
+
+#include <CLI/CLI.hpp>
 #include <omp.h>
 
 #include <algorithm>
@@ -33,57 +36,37 @@ constexpr const char* kUsage =
     "usage: rotorlab bench velocity --n N [--distribution uniform|wake] [--tolerance T] "
     "[--order P] [--theta X] [--leaf L] [--sample S] [--repeat R] [--seed K] [--json]";
 
-// Parses a positive number written like 1e5 or 100000; throws with the argument's name.
-double number(const std::string& name, const std::string& text, double lo, double hi) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !(v >= lo && v <= hi))
-    throw std::invalid_argument("bench velocity: " + name + " expects a number in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "], got '" +
-                                text + "'");
-  return v;
-}
-
+// The options, parsed with CLI11; throws std::invalid_argument with the option and its range.
 BenchArgs parse(const std::vector<std::string>& args) {
   BenchArgs b;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--json") {
-      b.json = true;
-      continue;
-    }
-    const bool known = a == "--n" || a == "--distribution" || a == "--tolerance" ||
-                       a == "--order" || a == "--theta" || a == "--leaf" || a == "--sample" ||
-                       a == "--repeat" || a == "--seed";
-    if (!known)
-      throw std::invalid_argument("bench velocity: unknown argument '" + a +
-                                  "'; valid: --n, --distribution, --tolerance, --order, --theta, "
-                                  "--leaf, --sample, --repeat, --seed, --json");
-    if (i + 1 >= args.size()) throw std::invalid_argument("bench velocity: " + a + " needs a value");
-    const std::string& v = args[++i];
-    if (a == "--n") b.n = std::lround(number(a, v, 1, 5e7));
-    if (a == "--distribution") {
-      if (v != "uniform" && v != "wake")
-        throw std::invalid_argument("bench velocity: --distribution '" + v +
-                                    "' is not valid; valid choices: uniform, wake");
-      b.distribution = v;
-    }
-    if (a == "--tolerance") b.options.tolerance = number(a, v, 1e-12, 0.5);
-    if (a == "--order") b.options.order = static_cast<int>(number(a, v, 2, 12));
-    if (a == "--theta") b.options.theta = number(a, v, 0.05, 0.95);
-    if (a == "--leaf") {
-      b.options.source_leaf_size = static_cast<int>(number(a, v, 1, 4096));
-      b.options.target_leaf_size = b.options.source_leaf_size;
-    }
-    if (a == "--sample") b.sample = std::lround(number(a, v, 1, 1e7));
-    if (a == "--repeat") b.repeat = static_cast<int>(number(a, v, 1, 100));
-    if (a == "--seed") b.seed = static_cast<unsigned long long>(number(a, v, 0, 1e15));
+  double n = 1e5, sample = 2000, seed = 1;
+  int leaf = 0;
+  CLI::App app;
+  app.set_help_flag();
+  app.add_flag("--json", b.json);
+  app.add_option("--n", n)->check(CLI::Range(1.0, 5e7));
+  app.add_option("--distribution", b.distribution)->check(CLI::IsMember({"uniform", "wake"}));
+  app.add_option("--tolerance", b.options.tolerance)->check(CLI::Range(1e-12, 0.5));
+  app.add_option("--order", b.options.order)->check(CLI::Range(2, 12));
+  app.add_option("--theta", b.options.theta)->check(CLI::Range(0.05, 0.95));
+  app.add_option("--leaf", leaf)->check(CLI::Range(1, 4096));
+  app.add_option("--sample", sample)->check(CLI::Range(1.0, 1e7));
+  app.add_option("--repeat", b.repeat)->check(CLI::Range(1, 100));
+  app.add_option("--seed", seed)->check(CLI::Range(0.0, 1e15));
+  std::vector<std::string> rest(args.rbegin(), args.rend());
+  try {
+    app.parse(rest);
+  } catch (const CLI::ExtrasError&) {
+    throw std::invalid_argument("bench velocity: unknown argument '" + app.remaining().front() +
+                                "'; valid: --n, --distribution, --tolerance, --order, --theta, --leaf, --sample, "
+                                "--repeat, --seed, --json");
+  } catch (const CLI::ParseError& e) {
+    throw std::invalid_argument(std::string("bench velocity: ") + e.what());
   }
+  b.n = std::lround(n);
+  b.sample = std::lround(sample);
+  b.seed = static_cast<unsigned long long>(seed);
+  if (leaf > 0) b.options.source_leaf_size = b.options.target_leaf_size = leaf;
   return b;
 }
 
@@ -142,19 +125,17 @@ int bench_velocity(const std::vector<std::string>& args) {
   const double rel_l2 = std::sqrt(err2 / ref2);
   const int threads = omp_get_max_threads();
   const double tps = static_cast<double>(b.n) / fast_s;
-  char line[1024];
-  std::snprintf(line, sizeof line,
-                "{\"n\": %ld, \"distribution\": \"%s\", \"tolerance\": %.3g, \"threads\": %d, "
-                "\"order\": %d, \"theta\": %.3f, \"fast_s\": %.4f, \"build_s\": %.4f, "
-                "\"evaluate_s\": %.4f, \"direct_s\": %.4f, \"direct_sampled\": %s, "
-                "\"sample_size\": %ld, \"rel_l2_error\": %.3e, \"max_error_over_rms\": %.3e, "
-                "\"speedup\": %.1f, \"targets_per_s\": %.4g, \"targets_per_s_per_thread\": %.4g, "
-                "\"m2l\": %lld, \"p2p_pairs\": %lld, \"mutual_pairs\": %lld}",
-                b.n, b.distribution.c_str(), b.options.tolerance, threads, stats.order, stats.theta,
-                fast_s, stats.build_s, stats.evaluate_s, direct_s, sampled ? "true" : "false", ns,
-                rel_l2, max_rel, direct_s / fast_s, tps, tps / threads, stats.m2l, stats.p2p_pairs, stats.mutual_pairs);
+  JsonWriter j;
+  j.begin_object().value("n", b.n).value("distribution", b.distribution).value("tolerance", b.options.tolerance);
+  j.value("threads", threads).value("order", stats.order).value("theta", stats.theta).value("fast_s", fast_s);
+  j.value("build_s", stats.build_s).value("evaluate_s", stats.evaluate_s).value("direct_s", direct_s);
+  j.value("direct_sampled", sampled).value("sample_size", ns).value("rel_l2_error", rel_l2);
+  j.value("max_error_over_rms", max_rel).value("speedup", direct_s / fast_s).value("targets_per_s", tps);
+  j.value("targets_per_s_per_thread", tps / threads).value("m2l", static_cast<long>(stats.m2l));
+  j.value("p2p_pairs", static_cast<long>(stats.p2p_pairs)).value("mutual_pairs", static_cast<long>(stats.mutual_pairs));
+  j.end_object();
   if (b.json) {
-    std::cout << line << "\n";
+    std::cout << j.str();
   } else {
     std::cout << "bench velocity: n=" << b.n << " " << b.distribution << ", " << threads
               << " threads: fast " << fast_s << " s, direct " << direct_s << " s"
