@@ -132,3 +132,20 @@ add_test(NAME cli_sigint_stops_the_run COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_
   /bin/bash -c "\"$0\" \"$@\" & pid=$! && sleep 1 && kill -INT $pid && wait $pid"
   $<TARGET_FILE:rotorlab> run ${ct} -o ${ROTORLAB_CLI_OUT}/sigint --quiet --force --set time.revolutions=20000)
 set_tests_properties(cli_sigint_stops_the_run PROPERTIES LABELS unit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# 1 and 2 OpenMP threads give bitwise-identical loads.csv and summary coefficients
+# (tests/cli/threads_agree.sh): the lifting line with the prescribed wake and with the VTM, and the
+# full ABC configuration (three rotors, panel body, dynamic trim) with uniform inflow and with the
+# prescribed wake.
+function(rotorlab_threads_test name)
+  add_test(NAME ${name} COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/threads_agree.sh
+    $<TARGET_FILE:rotorlab> ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS integration WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+set(abc_1rev --quick --set time.revolutions=1 --set time.average_revs=1 --set trim.average_revs=1)
+rotorlab_threads_test(threads_agree_ct_prescribed configs/validation/caradonna_tung_hover_prescribed.yaml
+  --set time.revolutions=1)
+rotorlab_threads_test(threads_agree_ct_vtm configs/validation/caradonna_tung_hover_vtm.yaml --set time.revolutions=1)
+rotorlab_threads_test(threads_agree_abc_full configs/abc/full.yaml ${abc_1rev})
+rotorlab_threads_test(threads_agree_abc_full_prescribed configs/abc/full.yaml ${abc_1rev} --unset wake
+  --set wake.type=prescribed_wake --set wake.revolutions=1.5 --set blade.tip_loss=none)

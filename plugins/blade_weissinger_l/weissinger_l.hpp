@@ -59,6 +59,10 @@ class WeissingerL final : public rotorlab::LiftingSurface {
   void add_induced_velocity(rotorlab::PointsIn points, rotorlab::PointsOut out) const override {
     if (lattice_) lattice_->add_induced_velocity(points, out);
   }
+  /// One call with every point: the lattice chooses the direct sum or the fast summation from the
+  /// call's size and both are parallel inside, so a result must not depend on how the kernel
+  /// would split the points over threads (1 and 2 threads gave C_T 1.7e-8 apart in the VTM).
+  bool batch_evaluation() const override { return true; }
 
   /// Blade geometry at blade-0 azimuth psi0 (exposed for tests).
   rotorlab::wl::SurfacePose pose_at(double psi0, const rotorlab::RotorState& state) const;

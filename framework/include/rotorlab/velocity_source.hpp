@@ -20,7 +20,9 @@ class ROTORLAB_VISIBLE VelocitySource {
   virtual void add_induced_velocity(PointsIn points, PointsOut out) const = 0;
   /// false (default): the kernel splits the points into one contiguous block per OpenMP thread
   /// and calls add_induced_velocity on each concurrently. true: the source wants every point in
-  /// one call, because it evaluates them with the kernel's parallel fast summation itself.
+  /// one call, because it evaluates them with the kernel's parallel fast summation itself. A
+  /// source whose algorithm depends on the number of points in a call (direct sum below a size,
+  /// fast summation above) must say true, or its results would depend on the thread count.
   virtual bool batch_evaluation() const { return false; }
 };
 
