@@ -202,38 +202,60 @@ TEST(Provenance, OnlyQuickSelectsTheQuickResolution) {
 
 // Order-free coupling: the kernel gives every lifting surface its onset from the same state
 // (Jacobi), so listing a coaxial pair's rotors the other way round in the YAML changes nothing.
-// Weissinger-L blades, whose bound vortices and near lattices are the coupling, with the VTM wake
-// (released rows in transit, then in one grid), fixed controls, 2 revolutions. Each rotor's
-// coefficients agree to 1e-6 relative (floor 1e-9 absolute): the VTM deposits the released rows in
-// the other order, and that round-off grows to about 1e-8 over the run. Solving the surfaces one
-// after the other (each seeing the ones before it at the new sub-step) moves upper C_T by 5e-3.
-TEST(Coupling, RotorOrderInTheYamlDoesNotChangeTheResult) {
-  const std::string upper =
-      "  upper: {hub: [0, 0, 0.6096], rotation: ccw, tip_speed: 152.4, blades: 2, radius: 3.81, "
-      "root_cutout: 0.13, chord: 0.4572, airfoil: " + kSrc + "/data/airfoils/naca0012.csv, collective_deg: 9}\n";
-  const std::string lower =
-      "  lower: {hub: [0, 0, 0], rotation: cw, tip_speed: 152.4, blades: 2, radius: 3.81, "
-      "root_cutout: 0.13, chord: 0.4572, airfoil: " + kSrc + "/data/airfoils/naca0012.csv, collective_deg: 7}\n";
-  const std::string rest =
-      "blade: {type: weissinger_l, panels: 8, near_wake_deg: 30, near_wake_closure: closed}\n"
-      "wake: {type: vtm, cells_per_radius: 6, max_distance_radii: 2}\n"
-      "time: {revolutions: 2, steps_per_rev: 18, average_revs: 1}\n";
-  const fs::path dir = fs::temp_directory_path() / ("rotorlab_order_" + std::to_string(::getpid()));
+// A coaxial pair and two panel bodies written in the YAML in both orders (upper/lower and
+// nose/tail swapped) give the same summary coefficients to 1e-10 relative (floor 1e-9 absolute),
+// for each wake model: the surfaces are solved Jacobi-style (each from the others' previous
+// sub-step), and the kernel sums over components and hands released vorticity to the wake in the
+// order of their names, not of the YAML. (Solving the surfaces one after the other had moved upper
+// C_T by 5e-3; depositing the VTM's released rows in YAML order left 1e-8 after 2 revolutions.)
+class RotorOrder : public testing::TestWithParam<std::string> {};
+TEST_P(RotorOrder, TheOrderOfTheYamlBlocksDoesNotChangeTheResult) {
+  const std::string af = kSrc + "/data/airfoils/naca0012.csv";
+  const std::string upper = "  upper: {hub: [0, 0, 0.6096], rotation: ccw, tip_speed: 152.4, blades: 2, radius: 3.81, "
+                            "root_cutout: 0.13, chord: 0.4572, airfoil: " + af + ", collective_deg: 9}\n";
+  const std::string lower = "  lower: {hub: [0, 0, 0], rotation: cw, tip_speed: 152.4, blades: 2, radius: 3.81, "
+                            "root_cutout: 0.13, chord: 0.4572, airfoil: " + af + ", collective_deg: 7}\n";
+  const std::string nose = "  nose: {type: vortex_panels, geometry: sphere, radius: 0.6, position: [1.0, 0, -1.2], "
+                           "panels_axial: 8, panels_around: 10}\n";
+  const std::string tail = "  tail: {type: vortex_panels, geometry: sphere, radius: 0.4, position: [-2.0, 0.5, -1.0], "
+                           "panels_axial: 8, panels_around: 10}\n";
+  std::string rest = "time: {revolutions: 2, steps_per_rev: 18, average_revs: 1}\n";
+  if (GetParam() == "uniform_inflow")
+    rest += "blade: {type: blade_element, stations: 12}\nwake: {type: uniform_inflow}\n";
+  else if (GetParam() == "prescribed_wake")
+    rest += "blade: {type: weissinger_l, panels: 8, near_wake_deg: 30, near_wake_closure: open}\n"
+            "wake: {type: prescribed_wake, revolutions: 2, hover_model: kocurek_tangler}\n";
+  else
+    rest += "blade: {type: weissinger_l, panels: 8, near_wake_deg: 30, near_wake_closure: closed}\n"
+            "wake: {type: vtm, cells_per_radius: 6, max_distance_radii: 2}\n";
+  const fs::path dir = fs::temp_directory_path() / ("rotorlab_order_" + GetParam() + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::vector<RunOutput> runs;
-  for (const std::string& rotors : {upper + lower, lower + upper}) {
+  for (const std::string& comps : {"rotors:\n" + upper + lower + "bodies:\n" + nose + tail,
+                                   "rotors:\n" + lower + upper + "bodies:\n" + tail + nose}) {
     const std::string file = (dir / ("case" + std::to_string(runs.size()) + ".yaml")).string();
     std::ofstream(file) << "name: order\nflight: {density: 1.225}\nreference: {rotor: lower, point: [0, 0, 0]}\n"
-                        << "rotors:\n" << rotors << rest;
+                        << comps << rest;
     runs.push_back(run_case(file));
     ASSERT_EQ(runs.back().exit_code, 0) << runs.back().err;
   }
-  for (const char* rotor : {"upper", "lower"})
-    for (const char* key : {"CT", "CP", "CMx", "CMy"}) {
-      const double a = summary_value(runs[0].dir, rotor, key), b = summary_value(runs[1].dir, rotor, key);
-      EXPECT_LE(std::abs(a - b), 1e-6 * std::max(std::abs(a), 1e-3)) << rotor << "." << key << ": " << a << " vs " << b;
+  int compared = 0;
+  for (const char* block : {"upper", "lower", "nose", "tail", "vehicle"})
+    for (const char* key : {"CFx", "CFz", "CMx", "CMy"}) {
+      const double a = summary_value(runs[0].dir, block, key), b = summary_value(runs[1].dir, block, key);
+      EXPECT_LE(std::abs(a - b), 1e-10 * std::max(std::abs(a), 1e-9)) << block << "." << key << ": " << a << " vs " << b;
+      ++compared;
     }
+  for (const char* rotor : {"upper", "lower"}) {
+    const double a = summary_value(runs[0].dir, rotor, "CP"), b = summary_value(runs[1].dir, rotor, "CP");
+    EXPECT_LE(std::abs(a - b), 1e-10 * std::abs(a)) << rotor << ".CP: " << a << " vs " << b;
+  }
+  EXPECT_EQ(compared, 20);
+  // The bodies feel the rotor wake (in the uniform-inflow slab the stream is uniform at the sphere:
+  // no force in potential flow).
+  if (GetParam() != "uniform_inflow") EXPECT_GT(std::abs(summary_value(runs[0].dir, "nose", "CFz")), 1e-6);
 }
+INSTANTIATE_TEST_SUITE_P(Wakes, RotorOrder, testing::Values("uniform_inflow", "prescribed_wake", "vtm"));
 
 // Issue 18 acceptance: the resolving wakes swapped in by --set wake.type=... on the shipped
 // Caradonna–Tung case (blade_element, uniform inflow) run through their presets

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -85,6 +86,9 @@ struct Simulation::Impl {
     }
   } transit_source;
   bool count_transit = false;  // the wake takes released elements: they induce velocity in transit
+  // Rotors and bodies by name: every sum over components and the order in which released vortex
+  // elements reach the wake follow it, so the order of the YAML blocks changes no result.
+  std::vector<std::size_t> rotor_order, body_order;
   long n_avg = 0;
   std::vector<BladeSolveStats> solve_stats;  // one per rotor
   long window_steps() const {  // the averaging window: the last average_revs whole revolutions
@@ -187,6 +191,14 @@ struct Simulation::Impl {
       scene.bodies[i].name = cfg.bodies[i].name;
       scene.bodies[i].kind = "body";
     }
+    auto by_name = [](std::size_t n, auto&& name) {
+      std::vector<std::size_t> o(n);
+      for (std::size_t i = 0; i < n; ++i) o[i] = i;
+      std::sort(o.begin(), o.end(), [&](std::size_t a, std::size_t b) { return name(a) < name(b); });
+      return o;
+    };
+    rotor_order = by_name(setups.size(), [&](std::size_t i) { return setups[i].name; });
+    body_order = by_name(bodies.size(), [&](std::size_t i) { return cfg.bodies[i].name; });
     scene.external_velocity = [this](PointsIn pts, PointsOut out) {
       out += onset_at(pts, wake.get());
     };
@@ -209,10 +221,10 @@ struct Simulation::Impl {
     u.colwise() = cfg.flight.freestream;
     if (count_transit && in_transit.size() > 0) evaluate_velocity(transit_source, pts, u);
     if (wake && wake.get() != self) evaluate_velocity(*wake, pts, u);
-    for (const auto& b : bodies)
-      if (b.get() != self) evaluate_velocity(*b, pts, u);
-    for (const auto& s : surfaces)
-      if (s.get() != self) evaluate_velocity(*s, pts, u);
+    for (std::size_t i : body_order)
+      if (bodies[i].get() != self) evaluate_velocity(*bodies[i], pts, u);
+    for (std::size_t i : rotor_order)
+      if (surfaces[i].get() != self) evaluate_velocity(*surfaces[i], pts, u);
     return u;
   }
 
@@ -262,7 +274,7 @@ struct Simulation::Impl {
     const int m = cfg.time.substeps;
     for (int k = 1; k <= m; ++k) {
       SubStep ss{st, k, m, n * dt + k * dt / m, dt / m};
-      for (std::size_t i = 0; i < surfaces.size(); ++i) {
+      for (std::size_t i : rotor_order) {
         surfaces[i]->set_kinematics(ss, rotor_state(i, ss.time));
         surfaces[i]->release(released);
       }
@@ -271,7 +283,7 @@ struct Simulation::Impl {
       std::vector<Points> onsets(surfaces.size());
       for (std::size_t i = 0; i < surfaces.size(); ++i)
         onsets[i] = onset_at(surfaces[i]->control_points(), surfaces[i].get());
-      for (std::size_t i = 0; i < surfaces.size(); ++i) {
+      for (std::size_t i : rotor_order) {
         surfaces[i]->solve(ss, onsets[i], solutions[i]);
         surfaces[i]->release(released);
         count_solve(solve_stats[i], solutions[i], n);
@@ -282,7 +294,7 @@ struct Simulation::Impl {
     std::vector<Points> body_onsets(bodies.size());  // Jacobi, as the surfaces
     for (std::size_t i = 0; i < bodies.size(); ++i)
       body_onsets[i] = onset_at(bodies[i]->control_points(), bodies[i].get());
-    for (std::size_t i = 0; i < bodies.size(); ++i) {
+    for (std::size_t i : body_order) {
       bodies[i]->solve(st, body_onsets[i]);
       bodies[i]->release(released);
     }
@@ -309,13 +321,13 @@ struct Simulation::Impl {
                                         su.tip_speed() * su.tip_speed());
       check_finite(rv.loads.cf, rv.loads.cp, "rotor '" + su.name + "'", st);
       check_solution(s, su, st);
-      vehicle += rv.loads.cf;
     }
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       fill_loads(scene.bodies[i], bodies[i]->loads());
       check_finite(scene.bodies[i].cf, 0.0, "body '" + scene.bodies[i].name + "'", st);
-      vehicle += scene.bodies[i].cf;
     }
+    for (std::size_t i : rotor_order) vehicle += scene.rotors[i].loads.cf;
+    for (std::size_t i : body_order) vehicle += scene.bodies[i].cf;
     scene.vehicle = vehicle;
     scene.time = st.time;
     scene.step = n + 1;
@@ -389,7 +401,7 @@ struct Simulation::Impl {
         sums[k++].cf += r.loads.cf;
       }
       for (const auto& b : scene.bodies) sums[k++].cf += b.cf;
-      for (const auto& r : scene.rotors) sums[k].cp += r.loads.cp;
+      for (std::size_t i : rotor_order) sums[k].cp += scene.rotors[i].loads.cp;
       sums[k].cf += scene.vehicle;
       ++n_avg;
     }
