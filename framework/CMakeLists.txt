@@ -14,6 +14,7 @@ set(ROTORLAB_KERNEL_SOURCES
   src/sim/simulation.cpp
   src/output/output_writer.cpp
   src/output/json_writer.cpp
+  src/output/vtk_xml.cpp
   src/app/cli.cpp
   src/app/describe.cpp
 )
@@ -72,6 +73,7 @@ rotorlab_add_test(kernel_test SOURCES
   src/sim/assess_test.cpp
   src/output/json_writer_test.cpp
   src/output/output_writer_test.cpp
+  src/output/vtk_xml_test.cpp
   ${ROTORLAB_KERNEL_TESTS}
   LIBS yaml-cpp::yaml-cpp)
 if(TARGET kernel_test)

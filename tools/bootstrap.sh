@@ -14,8 +14,9 @@ build=${ROTORLAB_BUILD_DIR:-$root/build}
 
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev nlohmann-json3-dev
           libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy)
-# test mode also builds the libFuzzer targets with clang (tools/sanitize.sh)
-if [ "$mode" = test ]; then packages+=(clang-14 libclang-rt-14-dev libomp-14-dev); fi
+# test mode also builds the libFuzzer targets with clang (tools/sanitize.sh) and reads the VTK
+# output with VTK's own Python readers (python3-vtk9, tests/integration/vtk_output_test.py)
+if [ "$mode" = test ]; then packages+=(clang-14 libclang-rt-14-dev libomp-14-dev python3-vtk9); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
