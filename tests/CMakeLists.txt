@@ -132,3 +132,12 @@ add_test(NAME cli_sigint_stops_the_run COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_
   /bin/bash -c "\"$0\" \"$@\" & pid=$! && sleep 1 && kill -INT $pid && wait $pid"
   $<TARGET_FILE:rotorlab> run ${ct} -o ${ROTORLAB_CLI_OUT}/sigint --quiet --force --set time.revolutions=20000)
 set_tests_properties(cli_sigint_stops_the_run PROPERTIES LABELS unit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The VTK series of three small runs read with VTK's own Python readers (python3-vtk9 from
+# /usr/bin/python3): snapshot steps and times, array names and components, cell and point counts
+# against the runs' CSV files and summary.json.
+if(TARGET wake_prescribed AND TARGET wake_vtm AND TARGET body_vortex_panels AND TARGET blade_weissinger_l)
+  add_test(NAME vtk_output_series COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/vtk_output_test.py
+    $<TARGET_FILE:rotorlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/vtk_out)
+  set_tests_properties(vtk_output_series PROPERTIES LABELS integration TIMEOUT 300)
+endif()

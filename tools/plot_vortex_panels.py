@@ -31,13 +31,13 @@ def main():
     os.makedirs(a.out, exist_ok=True)
 
     s = read(os.path.join(a.sphere, "sphere_centreline.csv"))
-    th = [math.degrees(math.acos(max(-1.0, min(1.0, 1 - 2 * r["x_over_l"])))) for r in s]
+    th = [math.degrees(math.acos(max(-1.0, min(1.0, 1 - 2 * r["x_over_length"])))) for r in s]
     exact = [1 - 2.25 * math.sin(math.radians(t)) ** 2 for t in th]
-    err = max(abs(r["cp_freestream"] - e) for r, e in zip(s, exact))
+    err = max(abs(r["cp_inst"] - e) for r, e in zip(s, exact))
     fig, ax = plt.subplots(figsize=(6, 4))
     tt = [i * 0.5 for i in range(361)]
     ax.plot(tt, [1 - 2.25 * math.sin(math.radians(t)) ** 2 for t in tt], "k-", label="exact 1 − 9/4 sin²θ")
-    ax.plot(th, [r["cp_freestream"] for r in s], "o", ms=4, label=f"vortex rings, 1920 panels (max err {err:.3f})")
+    ax.plot(th, [r["cp_inst"] for r in s], "o", ms=4, label=f"vortex rings, 1920 panels (max err {err:.3f})")
     ax.set_xlabel("θ from the front stagnation point [deg]")
     ax.set_ylabel("C_p")
     ax.set_title("Sphere in uniform flow, top centreline")
@@ -50,7 +50,7 @@ def main():
     for run, name, label in ((a.robin, "robin", "ROBIN (pylon), μ ≈ 0.151 basis"),
                              (a.abc, "fuselage", "ABC fuselage + tailplane, μ = 0.15")):
         r = read(os.path.join(run, f"{name}_centreline.csv"))
-        ax.plot([x["x_over_l"] for x in r], [x["cpm_mean"] for x in r], "-", label=label)
+        ax.plot([x["x_over_length"] for x in r], [x["cpm_mean"] for x in r], "-", label=label)
     ax.invert_yaxis()
     ax.set_xlabel("x/ℓ")
     ax.set_ylabel("mean C'_p = 100 (p − p∞)/(½ρ(ΩR)²)")

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Plots a VTM run (docs/vtm.md): |omega| in the plane y = 0 from DIR/wake/vtm_cells.csv, and the
+"""Plots a VTM run (docs/vtm.md): |omega| in the plane y = 0 from DIR/wake/vtm_cells.csv (run with
+--set wake.write_cells_csv=true), and the
 sectional C_l of blade 0 (last revolution, DIR/blade/rotor.csv) against Caradonna & Tung's Table 17.
 
 Usage: plot_vtm.py RUN_DIR OUT.png
@@ -16,9 +17,8 @@ import numpy as np
 
 run, out = sys.argv[1], sys.argv[2]
 R = 1.143
-rows = [l for l in open(run + "/wake/vtm_cells.csv") if not l.startswith("#")]
-cells = list(csv.DictReader(rows))
-h = float(open(run + "/wake/vtm_cells.csv").readline().split("h =")[1].split()[0])
+cells = list(csv.DictReader(open(run + "/wake/vtm_cells.csv")))
+h = min(float(c["h"]) for c in cells)  # the finest level
 xs, zs, ws = [], [], []
 for c in cells:
     y = float(c["y"])
@@ -36,7 +36,7 @@ ax[0].set_title("VTM cells next to the plane y = 0: log10 |ω| [1/s]")
 fig.colorbar(sc, ax=ax[0], shrink=0.8)
 acc = collections.defaultdict(list)
 for l in open(run + "/blade/rotor.csv"):
-    if l.startswith("#") or l.startswith("p"):
+    if l.startswith("p"):
         continue
     v = [float(x) for x in l.split(",")]
     acc[v[1]].append(v[4])

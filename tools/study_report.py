@@ -351,7 +351,7 @@ def main():
             p = os.path.join(r.dir, "body", r.body + "_centreline.csv")
             if os.path.exists(p):
                 c = sa.read_csv(p)
-                ax.errorbar(c["x_over_l"], c["cpm_mean"], yerr=c["cpm_rms"], capsize=2, lw=1, label=r.label)
+                ax.errorbar(c["x_over_length"], c["cpm_mean"], yerr=c["cpm_rms"], capsize=2, lw=1, label=r.label)
         ax.invert_yaxis()
         ax.set_xlabel("x/ℓ from the nose")
         ax.set_ylabel("C'_p mean (bars: RMS)")
@@ -364,11 +364,11 @@ def main():
             p = os.path.join(r.dir, "body", r.body + "_centreline_history.csv")
             if not os.path.exists(p):
                 md += ["Unsteady part over azimuth × x (figure 4.24) for %s: **not available** — the body plugin "
-                       "did not write `body/%s_centreline_history.csv` (columns psi_main_deg, x_over_l, cpm over "
+                       "did not write `body/%s_centreline_history.csv` (columns psi_main_deg, x_over_length, cpm over "
                        "the last revolution)." % (r.label, r.body), ""]
                 continue
             c = sa.read_csv(p)
-            xs = np.unique(c["x_over_l"])
+            xs = np.unique(c["x_over_length"])
             ps = np.unique(c["psi_main_deg"])
             V = c["cpm"].reshape(ps.size, xs.size)
             V = V - V.mean(axis=0)

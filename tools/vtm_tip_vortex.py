@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Tip-vortex trajectory (z/R, r/R against wake age) from a VTM run's wake/vtm_cells.csv.
+"""Tip-vortex trajectory (z/R, r/R against wake age) from a VTM run's wake/vtm_cells.csv (written
+when the case sets wake.write_cells_csv: true).
 
 Hover, rotor at the origin, e3 = +z, anticlockwise, psi = 0 along +x. Blade b sits at its final
 azimuth psi_b; the vertical half-plane at azimuth psi_b - psi_w then holds this blade's tip vortex of
@@ -65,9 +66,8 @@ def track(run, a):
     with open(os.path.join(run, "loads.csv")) as f:
         psi = float(list(csv.DictReader(f))[-1]["psi_main_deg"])
     path = os.path.join(run, "wake", "vtm_cells.csv")
-    with open(path) as f:
-        h = float(f.readline().split("h =")[1].split()[0])
-    d = np.loadtxt(path, delimiter=",", skiprows=2)
+    d = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    h = d[:, 6].min()  # the finest level
     x, y, z = d[:, 0], d[:, 1], d[:, 2]
     w = np.linalg.norm(d[:, 3:6], axis=1)
     spacing = 360.0 / a.blades

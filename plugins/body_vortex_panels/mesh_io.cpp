@@ -221,29 +221,4 @@ PanelMesh read_mesh(const std::string& path) {
   fail(path, 0, "unknown mesh format '." + e + "'", "supported: .stl (ASCII or binary), .obj");
 }
 
-void write_vtk(const std::string& path, const PanelMesh& m, const CellArrays& arrays,
-               const std::string& title) {
-  std::ostringstream f;
-  {
-    f.precision(9);
-    f << "# vtk DataFile Version 3.0\n" << title << "\nASCII\nDATASET POLYDATA\n";
-    f << "POINTS " << m.vertices.size() << " double\n";
-    for (const auto& v : m.vertices) f << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
-    std::size_t total = 0;
-    for (int p = 0; p < m.size(); ++p) total += 1 + m.vertex_count(p);
-    f << "POLYGONS " << m.size() << ' ' << total << '\n';
-    for (int p = 0; p < m.size(); ++p) {
-      f << m.vertex_count(p);
-      for (int k = 0; k < m.vertex_count(p); ++k) f << ' ' << m.panels[p][k];
-      f << '\n';
-    }
-    f << "CELL_DATA " << m.size() << '\n';
-    for (const auto& [name, values] : arrays) {
-      f << "SCALARS " << name << " double 1\nLOOKUP_TABLE default\n";
-      for (Eigen::Index p = 0; p < values.size(); ++p) f << values(p) << '\n';
-    }
-  }
-  write_file_atomic(path, f.str());
-}
-
 }  // namespace rotorlab::panels

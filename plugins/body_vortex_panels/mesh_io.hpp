@@ -1,4 +1,4 @@
-// mesh_io.hpp — reading panel meshes (STL ASCII/binary, Wavefront OBJ) and writing VTK.
+// mesh_io.hpp — reading panel meshes (STL ASCII/binary, Wavefront OBJ).
 //
 // Readers. STL gives unindexed triangles: vertices are merged by position (tolerance 1e-9 of the
 // bounding-box diagonal) so that panels share edges. OBJ `f` records may be triangles or quads
@@ -7,9 +7,6 @@
 // rotorlab::ConfigError whose diagnostic points at file:line (STL binary: the byte offset, given
 // as line 0). Normals in the file are ignored; panel orientation is taken from the vertex order
 // and each closed component is re-oriented outwards by its signed volume.
-//
-// Writer. Legacy-ASCII VTK POLYDATA (readable by ParaView and VisIt) with per-panel CELL_DATA
-// scalar arrays.
 #pragma once
 #include "panel_mesh.hpp"
 
@@ -29,10 +26,5 @@ inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t(64) << 20;
 PanelMesh read_mesh(const std::string& path);
 PanelMesh read_stl(const std::string& path);
 PanelMesh read_obj(const std::string& path);
-
-using CellArrays = std::vector<std::pair<std::string, Eigen::VectorXd>>;
-/// Writes the mesh with per-panel arrays to `path` (atomically: temporary file, then rename).
-void write_vtk(const std::string& path, const PanelMesh& mesh, const CellArrays& arrays,
-               const std::string& title);
 
 }  // namespace rotorlab::panels

@@ -270,19 +270,50 @@ std::vector<int> VortexPanels::centreline() const {
   return ids;
 }
 
+VortexPanels::SurfaceValues VortexPanels::surface_values() const {
+  SurfaceValues v;
+  v.cpm_mean = cpm_mean();
+  v.cpm_rms = cpm_rms();
+  v.cpm_inst = 100.0 * solver_->pressure() / setup_.basis.pressure_scale();
+  // C_p on V∞ is C'_p rescaled (p − p∞ is linear in both), so its mean is the rescaled mean.
+  const double q_inf = 0.5 * flight_.density * flight_.freestream.squaredNorm();
+  const double to_cp = q_inf > 0 ? setup_.basis.pressure_scale() / (100.0 * q_inf) : 0.0;
+  v.cp_mean = v.cpm_mean * to_cp;
+  v.cp_inst = v.cpm_inst * to_cp;
+  return v;
+}
+
+bool VortexPanels::snapshot(VtkDataset& out) const {
+  if (!solver_) return false;
+  out = VtkDataset(VtkDataset::Kind::kPolyData);
+  for (const Vec3& x : mesh_.vertices) out.add_point(x);
+  for (int q = 0; q < mesh_.size(); ++q) {
+    const int n = mesh_.vertex_count(q);
+    out.add_cell(n == 3 ? VtkCellType::kTriangle : VtkCellType::kQuad,
+                 std::vector<std::int64_t>(mesh_.panels[q].begin(), mesh_.panels[q].begin() + n));
+  }
+  const SurfaceValues v = surface_values();
+  const auto& g = solver_->geometry();
+  auto put = [&](const char* name, const Eigen::VectorXd& x) {
+    out.add_cell_array(name, 1, std::vector<double>(x.data(), x.data() + x.size()));
+  };
+  put("cpm_mean", v.cpm_mean);
+  put("cpm_rms", v.cpm_rms);
+  put("cpm_inst", v.cpm_inst);
+  put("cp_mean", v.cp_mean);
+  put("cp_inst", v.cp_inst);
+  put("gamma", solver_->gamma());
+  put("area", g.area);
+  out.add_cell_array("normal", 3, std::vector<double>(g.normal.data(), g.normal.data() + g.normal.size()));
+  out.add_cell_array("surface", 1, std::vector<double>(mesh_.component.begin(), mesh_.component.end()));
+  return true;
+}
+
 void VortexPanels::write_output(const std::string& dir) const {
   if (!solver_) return;
   const std::string base = (dir.empty() ? std::string(".") : dir) + "/" + name_;
-  const Eigen::VectorXd mean = cpm_mean(), rms = cpm_rms();
-  const double q_inf = 0.5 * flight_.density * flight_.freestream.squaredNorm();
-  const Eigen::VectorXd last = 100.0 * solver_->pressure() / setup_.basis.pressure_scale();
-  const Eigen::VectorXd cp =
-      q_inf > 0 ? Eigen::VectorXd(solver_->pressure() / q_inf) : Eigen::VectorXd::Zero(mesh_.size());
-  write_vtk(base + "_surface.vtk", mesh_,
-            {{"cpm_mean", mean}, {"cpm_rms", rms}, {"cpm_last", last}, {"cp_freestream", cp},
-             {"gamma", solver_->gamma()},
-             {"surface", Eigen::VectorXi::Map(mesh_.component.data(), mesh_.size()).cast<double>()}},
-            "rotorlab vortex_panels " + name_);
+  const SurfaceValues v = surface_values();
+  const Eigen::VectorXd &mean = v.cpm_mean, &rms = v.cpm_rms;
   const auto& g = solver_->geometry();
   auto write_csv = [](const std::string& path, int digits, const std::string& header,
                       auto&& rows) {
@@ -293,22 +324,26 @@ void VortexPanels::write_output(const std::string& dir) const {
     write_file_atomic(path, f.str());
   };
   write_csv(base + "_surface.csv", 9,
-            "panel,surface,x,y,z,nx,ny,nz,area,gamma,cpm_mean,cpm_rms,cpm_last,cp_freestream",
+            "panel,surface,x,y,z,nx,ny,nz,area,gamma,cpm_mean,cpm_rms,cpm_inst,cp_mean,cp_inst",
             [&](std::ostringstream& f) {
               for (int q = 0; q < mesh_.size(); ++q)
                 f << q << ',' << mesh_.component[q] << ',' << g.centroid(0, q) << ','
                   << g.centroid(1, q) << ',' << g.centroid(2, q) << ',' << g.normal(0, q) << ','
                   << g.normal(1, q) << ',' << g.normal(2, q) << ',' << g.area(q) << ','
-                  << solver_->gamma()(q) << ',' << mean(q) << ',' << rms(q) << ',' << last(q)
-                  << ',' << cp(q) << '\n';
+                  << solver_->gamma()(q) << ',' << mean(q) << ',' << rms(q) << ',' << v.cpm_inst(q)
+                  << ',' << v.cp_mean(q) << ',' << v.cp_inst(q) << '\n';
             });
   // 12 digits on the centreline files: the mean of the history's cpm reproduces cpm_mean to
   // round-off (the test checks 1e-9).
+  // x from the nose over the body length ℓ (0…1) and over the half-length ℓ/2 (0…2, the x/l of
+  // the ROBIN literature).
   auto x_over_l = [&](int q) { return (g.centroid(0, q) - body_x0_) / body_length_; };
-  write_csv(base + "_centreline.csv", 12, "x_over_l,cpm_mean,cpm_rms,cp_freestream",
+  write_csv(base + "_centreline.csv", 12,
+            "x_over_length,x_over_half_length,cpm_mean,cpm_rms,cpm_inst,cp_mean,cp_inst",
             [&](std::ostringstream& f) {
               for (int q : centreline_ids_)
-                f << x_over_l(q) << ',' << mean(q) << ',' << rms(q) << ',' << cp(q) << '\n';
+                f << x_over_l(q) << ',' << 2.0 * x_over_l(q) << ',' << mean(q) << ',' << rms(q) << ','
+                  << v.cpm_inst(q) << ',' << v.cp_mean(q) << ',' << v.cp_inst(q) << '\n';
             });
   if (history_.empty()) {
     services_.log(LogLevel::Warning, name_ + ": no step reached average_start; " + name_ +
@@ -332,7 +367,7 @@ void VortexPanels::write_output(const std::string& dir) const {
   std::stable_sort(rows.begin(), rows.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   write_csv(base + "_centreline_history.csv", 12,
-            std::string(azimuth ? "psi_main_deg" : "time") + ",x_over_l,cpm",
+            std::string(azimuth ? "psi_main_deg" : "time") + ",x_over_length,cpm",
             [&](std::ostringstream& f) {
               for (const auto& [key, h] : rows)
                 for (std::size_t k = 0; k < centreline_ids_.size(); ++k)

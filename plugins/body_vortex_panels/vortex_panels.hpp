@@ -3,12 +3,13 @@
 // Concept. Wraps PanelSolver (panel_solver.hpp: equations, closed-body gauge, Kutta wake,
 // unsteady Bernoulli, near-field treatment) with the geometry chosen in YAML (geometry.hpp,
 // mesh_io.hpp) and the output contract: at the end of a run it writes into the output directory
-//   <name>_surface.vtk        panels with mean and RMS C'_p, last C'_p, C_p on V∞, strengths Γ
-//   <name>_surface.csv        the same per panel (x, y, z, n, area, gamma, cpm_mean, cpm_rms, ...)
-//   <name>_centreline.csv     top centreline: x/ℓ, mean C'_p, RMS C'_p, last C_p (fig. 4.23)
+//   <name>_surface.csv        per panel: x, y, z, n, area, gamma, C'_p mean, RMS and last step
+//                             (cpm_mean, cpm_rms, cpm_inst), C_p on V∞ mean and last (cp_mean, cp_inst)
+//   <name>_centreline.csv     top centreline: x/ℓ and x/(ℓ/2), the same C'_p and C_p columns (fig. 4.23)
 //   <name>_centreline_history.csv  C'_p at the same stations per step of the last main-rotor
-//                             revolution within the averaging window: psi_main_deg, x_over_l,
+//                             revolution within the averaging window: psi_main_deg, x_over_length,
 //                             cpm (fig. 4.24); `time` instead of psi when reference_omega = 0
+// and gives the kernel its panels with the same arrays for the VTK snapshots (snapshot()),
 // with C'_p = 100 (p − p∞)/(½ρ(ΩR)²) on the main-rotor basis (conventions.hpp) and
 // C_p = (p − p∞)/(½ρ|V∞|²) when V∞ ≠ 0. RMS is the RMS of the fluctuation about the mean over the
 // steps with time ≥ average_start.
@@ -45,6 +46,9 @@ class VortexPanels final : public Body {
   void release(VortexElements& out) override;
   Loads loads() const override;
   void write_output(const std::string& dir) const override;
+  /// The panels (triangles and quads) with cell data cpm_mean, cpm_rms, cpm_inst, cp_mean,
+  /// cp_inst, gamma, area, normal (3) and surface.
+  bool snapshot(VtkDataset& out) const override;
   void add_induced_velocity(PointsIn points, PointsOut out) const override;
   /// Inside: winding number of the panel surfaces > ½ (points outside their bounding box skipped).
   void mark_interior(PointsIn points, std::vector<char>& inside) const override;
@@ -54,6 +58,11 @@ class VortexPanels final : public Body {
   std::vector<int> centreline() const;
   Eigen::VectorXd cpm_mean() const;  ///< mean C'_p per panel
   Eigen::VectorXd cpm_rms() const;   ///< RMS fluctuation of C'_p per panel
+  /// Per panel: C'_p mean, RMS and of the last solve (inst), C_p on V∞ mean and last (0 without V∞).
+  struct SurfaceValues {
+    Eigen::VectorXd cpm_mean, cpm_rms, cpm_inst, cp_mean, cp_inst;
+  };
+  SurfaceValues surface_values() const;
   /// Steps kept for <name>_centreline_history.csv when reference_omega = 0 (no revolution).
   static constexpr std::size_t kHistoryStepsWithoutRotor = 1000;
 

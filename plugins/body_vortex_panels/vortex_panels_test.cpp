@@ -146,7 +146,8 @@ TEST(VortexPanelsPlugin, AbcTailplaneLiftChangesSignWithIncidence) {
 }
 
 TEST(VortexPanelsPlugin, SphereWritesSurfaceAndCentrelineFiles) {
-  // C_p on the top centreline (x/ℓ, mean, RMS, C_p) against 1 − 9/4 sin²θ: max error ≤ 0.02.
+  // C_p on the top centreline (x/ℓ, x/(ℓ/2), C'_p mean, RMS and last, C_p mean and last) against
+  // 1 − 9/4 sin²θ: max error ≤ 0.02.
   VortexPanels b(make_params({{"geometry", std::string("sphere")}, {"radius", 0.5}}), kServices);
   const FlightCondition f = flight(20.0);
   b.initialize(setup("sphere"), f);
@@ -157,24 +158,32 @@ TEST(VortexPanelsPlugin, SphereWritesSurfaceAndCentrelineFiles) {
   std::ifstream csv(dir + "/sphere_centreline.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "x_over_l,cpm_mean,cpm_rms,cp_freestream");
+  EXPECT_EQ(line, "x_over_length,x_over_half_length,cpm_mean,cpm_rms,cpm_inst,cp_mean,cp_inst");
   int rows = 0;
   double err = 0, rms = 0;
   const double scale = 100.0 * 400.0 / (200.0 * 200.0);  // C'_p / C_p = 100 V∞² / (ΩR)²
   while (std::getline(csv, line)) {
-    double x, m, r, cp;
-    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &x, &m, &r, &cp), 4);
+    double x, x2, m, r, mi, cpm, cp;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &x, &x2, &m, &r, &mi, &cpm, &cp), 7);
     const double c = 2 * x - 1;  // cos θ from the nose
+    EXPECT_NEAR(x2, 2 * x, 1e-11);
     err = std::max(err, std::abs(cp - (1 - 2.25 * (1 - c * c))));
     EXPECT_NEAR(m, cp * scale, 1e-9 + 1e-9 * std::abs(m));
+    EXPECT_NEAR(mi, cp * scale, 1e-9 + 1e-9 * std::abs(m));  // steady: the last step is the mean
+    EXPECT_NEAR(cpm, cp, 1e-9);
     rms = std::max(rms, r);
     ++rows;
   }
   EXPECT_EQ(rows, 40);  // one panel per axial station on the top centreline
   EXPECT_LE(err, 0.02);
   EXPECT_LT(rms, 1e-6);  // steady flow: no fluctuation (round-off of √(⟨c²⟩ − ⟨c⟩²))
-  EXPECT_TRUE(std::filesystem::exists(dir + "/sphere_surface.vtk"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/sphere_surface.csv"));
+  VtkDataset d;
+  ASSERT_TRUE(b.snapshot(d));
+  EXPECT_EQ(d.cells(), static_cast<std::size_t>(b.solver().size()));
+  std::string names;
+  for (const auto& a : d.cell_arrays()) names += a.name + ":" + std::to_string(a.components) + " ";
+  EXPECT_EQ(names, "cpm_mean:1 cpm_rms:1 cpm_inst:1 cp_mean:1 cp_inst:1 gamma:1 area:1 normal:3 surface:1 ");
   EXPECT_NEAR(b.loads().force.norm() / (0.5 * 1.225 * 400 * kPi * 0.25), 0.0, 0.01);  // d'Alembert
 }
 
@@ -225,7 +234,7 @@ TEST(VortexPanelsPlugin, CentrelineHistoryCoversTheLastRevolutionAndAveragesToTh
   const std::string dir = run_pulsing_sphere("rev", omega, 0.185);
   const auto [chead, cl] = read_csv(dir + "/sphere_centreline.csv");
   const auto [head, h] = read_csv(dir + "/sphere_centreline_history.csv");
-  EXPECT_EQ(head, "psi_main_deg,x_over_l,cpm");
+  EXPECT_EQ(head, "psi_main_deg,x_over_length,cpm");
   const std::size_t ns = cl.size(), steps = 12;
   ASSERT_EQ(ns, 16u);
   ASSERT_EQ(h.size(), steps * ns);
@@ -244,8 +253,8 @@ TEST(VortexPanelsPlugin, CentrelineHistoryCoversTheLastRevolutionAndAveragesToTh
       s2 += h[i * ns + k][2] * h[i * ns + k][2];
     }
     const double m = s / steps, rms = std::sqrt(std::max(0.0, s2 / steps - m * m));
-    EXPECT_NEAR(m, cl[k][1], 1e-9) << "station " << k;
-    EXPECT_NEAR(rms, cl[k][2], 1e-6) << "station " << k;
+    EXPECT_NEAR(m, cl[k][2], 1e-9) << "station " << k;    // cpm_mean
+    EXPECT_NEAR(rms, cl[k][3], 1e-6) << "station " << k;  // cpm_rms
     fluct = std::max(fluct, rms);
   }
   EXPECT_GT(fluct, 0.01);  // the pulsing onset makes the history unsteady
@@ -256,11 +265,11 @@ TEST(VortexPanelsPlugin, CentrelineHistoryKeepsOnlyOneRevolutionOrTimeWithoutRot
   // reference rotor the file has a `time` column and every averaged step (30), time ascending.
   const std::string dir = run_pulsing_sphere("long", 2 * kPi / 0.12, 0.0);
   const auto [head, h] = read_csv(dir + "/sphere_centreline_history.csv");
-  EXPECT_EQ(head, "psi_main_deg,x_over_l,cpm");
+  EXPECT_EQ(head, "psi_main_deg,x_over_length,cpm");
   EXPECT_EQ(h.size(), 12u * 16u);
   const std::string dir0 = run_pulsing_sphere("norotor", 0.0, 0.0);
   const auto [head0, h0] = read_csv(dir0 + "/sphere_centreline_history.csv");
-  EXPECT_EQ(head0, "time,x_over_l,cpm");
+  EXPECT_EQ(head0, "time,x_over_length,cpm");
   ASSERT_EQ(h0.size(), 30u * 16u);
   EXPECT_NEAR(h0.front()[0], 0.01, 1e-12);
   EXPECT_NEAR(h0.back()[0], 0.30, 1e-12);

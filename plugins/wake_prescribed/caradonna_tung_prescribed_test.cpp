@@ -49,7 +49,6 @@ TEST(CaradonnaTungPrescribed, FilamentsStartWhereTheNearLatticeEnds) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(r.dir + "/wake/tip_vortex_paths.csv");
   std::string line;
-  std::getline(in, line);  // comment
   std::getline(in, line);  // header
   ASSERT_EQ(line.rfind("rotor,blade,filament,age_deg,", 0), 0u) << line;
   double youngest = 1e9;
@@ -82,14 +81,19 @@ TEST(CoaxialForwardPrescribed, RunsAndWritesBothRotorsFilaments) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(summary_value(r.dir, "upper", "CT"), 0.0);
   EXPECT_GT(summary_value(r.dir, "lower", "CT"), 0.0);
-  for (const char* f : {"/wake/upper_filaments.vtk", "/wake/lower_filaments.vtk"}) {
-    std::ifstream vtk(r.dir + f);
-    std::string line;
-    long lines = -1;
-    while (std::getline(vtk, line))
-      if (line.rfind("LINES ", 0) == 0) lines = std::stol(line.substr(6));
-    EXPECT_EQ(lines, 4) << f;  // 2 blades × (tip + root)
-  }
+  // The last snapshot of the wake series (the only one: vtk_every_steps is 0) holds both rotors.
+  std::ifstream pvd(r.dir + "/vtk/wake.pvd");
+  std::stringstream text;
+  text << pvd.rdbuf();
+  const std::string p = text.str(), key = "file=\"";
+  ASSERT_EQ(p.find(key), p.rfind(key)) << p;  // one snapshot
+  const std::size_t at = p.find(key) + key.size();
+  std::ifstream vtp(r.dir + "/vtk/" + p.substr(at, p.find('"', at) - at));
+  std::string line;
+  long lines = -1;
+  while (std::getline(vtp, line))
+    if (const auto k = line.find("NumberOfLines=\""); k != std::string::npos) lines = std::stol(line.substr(k + 15));
+  EXPECT_EQ(lines, 8);  // 2 rotors × 2 blades × (tip + root)
 }
 
 // ABC rotor + propulsor at μ = 0.15 (fixed controls of the study's trim, 4 revolutions, --quick):

@@ -61,6 +61,9 @@ class PrescribedWake final : public rotorlab::WakeModel {
   /// The filaments start where a blade model's near lattice ends; its shed side must be open.
   Closure required_closure() const override { return Closure::kOpen; }
   void write_output(const std::string& dir, const rotorlab::Scene& scene) const override;
+  /// The filaments as polylines: point data gamma (segment starting at the node), core, age_deg;
+  /// cell data rotor, blade, tip (1 tip, 0 root vortex).
+  bool snapshot(const rotorlab::Scene& scene, rotorlab::VtkDataset& out) const override;
 
   /// One filament polyline (exposed for tests and output).
   struct Filament {

@@ -1,5 +1,5 @@
-// Output of the prescribed wake: one legacy-VTK polyline file per rotor (ParaView: open
-// wake/<rotor>_filaments.vtk, colour by gamma or age_deg) and one plot-ready CSV of all paths.
+// Output of the prescribed wake: the filaments as a VTK snapshot (the kernel writes the series
+// DIR/vtk/wake.pvd; ParaView: colour by gamma or age_deg) and one plot-ready CSV of all paths.
 #include "prescribed_wake.hpp"
 
 #include <rotorlab/conventions.hpp>
@@ -8,59 +8,60 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 using namespace rotorlab;
 
+namespace {
+// Circulation of the segment that starts at node k (0 at the last node) and its core radius.
+double node_gamma(const PrescribedWake::Filament& f, Eigen::Index k) { return k < f.gamma.size() ? f.gamma(k) : 0.0; }
+double node_core(const PrescribedWake::Filament& f, Eigen::Index k) {
+  return k < f.core.size() ? f.core(k) : f.core(f.core.size() - 1);
+}
+}  // namespace
+
+bool PrescribedWake::snapshot(const Scene&, VtkDataset& out) const {
+  out = VtkDataset(VtkDataset::Kind::kPolyData);
+  std::vector<double> gamma, core, age, rotor, blade, tip;
+  for (const auto& f : filaments_) {
+    std::vector<std::int64_t> ids;
+    for (Eigen::Index k = 0; k < f.points.cols(); ++k) {
+      ids.push_back(out.add_point(f.points.col(k)));
+      gamma.push_back(node_gamma(f, k));
+      core.push_back(node_core(f, k));
+      age.push_back(rad2deg(f.age(k)));
+    }
+    out.add_cell(VtkCellType::kPolyLine, ids);
+    rotor.push_back(f.rotor);
+    blade.push_back(f.blade);
+    tip.push_back(f.root ? 0.0 : 1.0);
+  }
+  out.add_point_array("gamma", 1, std::move(gamma));
+  out.add_point_array("core", 1, std::move(core));
+  out.add_point_array("age_deg", 1, std::move(age));
+  out.add_cell_array("rotor", 1, std::move(rotor));
+  out.add_cell_array("blade", 1, std::move(blade));
+  out.add_cell_array("tip", 1, std::move(tip));
+  return true;
+}
 
 void PrescribedWake::write_output(const std::string& dir, const Scene& scene) const {
   std::filesystem::create_directories(dir);
   // CSV: every node of every filament, with rotor-frame coordinates for x–y / r–z plots.
   std::ostringstream csv;
-  csv << "# prescribed_wake filament nodes at t = " << scene.time << " s; r_over_R: distance from the "
-      << "shaft axis / R; z_below_over_R: distance below the disk along -e3 / R (as in Caradonna & "
-      << "Tung fig. 9); gamma: circulation of the segment starting at this node (0 at the last node)\n";
-  csv << "rotor,blade,filament,age_deg,x,y,z,r_over_R,z_below_over_R,gamma,core\n"
-      << std::setprecision(10);
-  for (std::size_t i = 0; i < rotors_.size(); ++i) {
-    const RotorSetup& su = *scene.rotors[i].setup;
-    std::ostringstream pts, lines, gam, core, age;
-    long np = 0, nl = 0, nconn = 0;
-    for (const auto& f : filaments_) {
-      if (f.rotor != static_cast<int>(i)) continue;
-      const Eigen::Index m = f.points.cols();
-      lines << m;
-      for (Eigen::Index k = 0; k < m; ++k) {
-        const Vec3 x = f.points.col(k);
-        const Vec3 d = x - su.hub;
-        const double ax = d.dot(su.e3);
-        const double rr = (d - ax * su.e3).norm();
-        const double g = k < f.gamma.size() ? f.gamma(k) : 0.0;
-        const double c = k < f.core.size() ? f.core(k) : f.core(f.core.size() - 1);
-        pts << x.x() << " " << x.y() << " " << x.z() << "\n";
-        gam << g << "\n";
-        core << c << "\n";
-        age << rad2deg(f.age(k)) << "\n";
-        lines << " " << np + k;
-        csv << su.name << "," << f.blade << "," << (f.root ? "root" : "tip") << "," << rad2deg(f.age(k))
-            << "," << x.x() << "," << x.y() << "," << x.z() << "," << rr / su.radius << ","
-            << -ax / su.radius << "," << g << "," << c << "\n";
-      }
-      lines << "\n";
-      np += m;
-      ++nl;
-      nconn += m + 1;
+  csv << "rotor,blade,filament,age_deg,x,y,z,r_over_R,z_below_over_R,gamma,core\n" << std::setprecision(10);
+  for (const auto& f : filaments_) {
+    const RotorSetup& su = *scene.rotors[static_cast<std::size_t>(f.rotor)].setup;
+    for (Eigen::Index k = 0; k < f.points.cols(); ++k) {
+      const Vec3 x = f.points.col(k);
+      const Vec3 d = x - su.hub;
+      const double ax = d.dot(su.e3);
+      const double rr = (d - ax * su.e3).norm();
+      csv << su.name << "," << f.blade << "," << (f.root ? "root" : "tip") << "," << rad2deg(f.age(k)) << ","
+          << x.x() << "," << x.y() << "," << x.z() << "," << rr / su.radius << "," << -ax / su.radius << ","
+          << node_gamma(f, k) << "," << node_core(f, k) << "\n";
     }
-    std::ostringstream vtk;
-    vtk << "# vtk DataFile Version 3.0\nrotorlab prescribed_wake rotor " << su.name << " t = " << scene.time
-        << "\nASCII\nDATASET POLYDATA\nPOINTS " << np << " double\n"
-        << pts.str() << "LINES " << nl << " " << nconn << "\n" << lines.str()
-        << "POINT_DATA " << np << "\nSCALARS gamma double 1\nLOOKUP_TABLE default\n" << gam.str()
-        << "SCALARS core double 1\nLOOKUP_TABLE default\n" << core.str()
-        << "SCALARS age_deg double 1\nLOOKUP_TABLE default\n" << age.str();
-    write_file_atomic((std::filesystem::path(dir) / (su.name + "_filaments.vtk")).string(), vtk.str());
   }
   write_file_atomic((std::filesystem::path(dir) / "tip_vortex_paths.csv").string(), csv.str());
 }

@@ -111,20 +111,20 @@ TEST(PrescribedWake, WritesVtkPolylinesAndPathCsv) {
   const auto dir = std::filesystem::temp_directory_path() / "rotorlab_pw_out_test";
   std::filesystem::remove_all(dir);
   w.write_output(dir.string(), rotor.scene);
-  std::ifstream vtk(dir / "main_filaments.vtk");
-  ASSERT_TRUE(vtk.good());
-  std::string line;
-  long lines = -1, points = -1;
-  while (std::getline(vtk, line)) {
-    if (line.rfind("POINTS ", 0) == 0) points = std::stol(line.substr(7));
-    if (line.rfind("LINES ", 0) == 0) lines = std::stol(line.substr(6));
-  }
+  VtkDataset d;
+  ASSERT_TRUE(w.snapshot(rotor.scene, d));
+  const long lines = static_cast<long>(d.cells()), points = static_cast<long>(d.points());
   EXPECT_EQ(lines, 4);                  // 2 blades × (tip + root)
   EXPECT_EQ(points, 4 * (2 * 36 + 1));  // 2 revolutions at 10° per node
+  ASSERT_EQ(d.point_arrays().size(), 3u);
+  EXPECT_EQ(d.point_arrays()[0].name, "gamma");
+  EXPECT_EQ(d.point_arrays()[2].name, "age_deg");
+  EXPECT_EQ(d.point_arrays()[2].values[0], 0.0);  // youngest node of the first filament
   std::ifstream csv(dir / "tip_vortex_paths.csv");
+  std::string line;
   long rows = 0;
   while (std::getline(csv, line))
-    if (!line.empty() && line[0] != '#') ++rows;
+    if (!line.empty()) ++rows;
   EXPECT_EQ(rows, 1 + points);
   std::filesystem::remove_all(dir);
 }

@@ -53,6 +53,8 @@ ParamSchema VorticityTransportWake::schema() {
   // relative, far below the grid's few per cent) in 14 % less time (docs/vtm.md).
   s.optional<double>("fast_tolerance", 1e-3, "Relative tolerance of the fast Biot-Savart summation", "-")
       .range(1e-10, 0.1);
+  s.optional<bool>("write_cells_csv", false, "Also write wake/vtm_cells.csv (x, y, z, omega, h of every "
+                   "vortical cell) at the end, for tools/plot_vtm.py and tools/vtm_tip_vortex.py");
   return s;
 }
 
@@ -77,6 +79,7 @@ VorticityTransportWake::VorticityTransportWake(const Params& p, const Services& 
                                                             : vtm::Deposition::AreaWeighted) {
   if (flush_ > eps_off_ && eps_off_ > 0.0) p.fail("flush", "must not exceed deletion (" + std::to_string(eps_off_) + ")");
   if (eps_off_ > eps_on_) p.fail("deletion", "must not exceed activation (" + std::to_string(eps_on_) + ")");
+  write_cells_csv_ = p.get<bool>("write_cells_csv");
 }
 
 double VorticityTransportWake::core() const { return core_factor_ * levels_.front().grid->h(); }
@@ -506,10 +509,10 @@ void VorticityTransportWake::add_induced_velocity(PointsIn points, PointsOut out
 }
 
 void VorticityTransportWake::write_output(const std::string& dir, const Scene&) const {
+  if (!write_cells_csv_) return;
   // Cells with vorticity: x, y, z [m], omega [1/s], cell size h [m] (CSV, one row per cell).
   std::ostringstream f;
-  f << "# vtm wake cells with nonzero vorticity, h = " << levels_.front().grid->h() << " m (finest of "
-    << levels_.size() << " level(s); column h per cell)\nx,y,z,wx,wy,wz,h\n";
+  f << "x,y,z,wx,wy,wz,h\n";
   for (const Level& lv : levels_)
     for (const auto& b : lv.grid->block_list())
       for (int c = 0; c < vtm::kB3; ++c)
@@ -519,6 +522,54 @@ void VorticityTransportWake::write_output(const std::string& dir, const Scene&) 
             << b.w[2][c] << "," << lv.grid->h() << "\n";
         }
   write_file_atomic(dir + "/vtm_cells.csv", f.str());
+}
+
+bool VorticityTransportWake::snapshot(const Scene&, VtkDataset& out) const {
+  // Every vortical cell as a hexahedron; cells of one level share their corner points (keyed by
+  // the corner's position in units of h/2, distinct for distinct corners of a level's lattice).
+  out = VtkDataset(VtkDataset::Kind::kUnstructuredGrid);
+  struct Key {
+    long l, i, j, k;
+    bool operator==(const Key& o) const { return l == o.l && i == o.i && j == o.j && k == o.k; }
+  };
+  struct Hash {
+    std::size_t operator()(const Key& q) const {
+      return std::hash<long>()(((q.i * 73856093L) ^ (q.j * 19349663L) ^ (q.k * 83492791L)) + q.l);
+    }
+  };
+  std::unordered_map<Key, std::int64_t, Hash> corners;
+  std::vector<double> w, wmag, level, size;
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    const vtm::Grid& g = *levels_[l].grid;
+    const double h = g.h();
+    for (const auto& b : g.block_list())
+      for (int c = 0; c < vtm::kB3; ++c) {
+        if (!b.vortical(c)) continue;
+        const Vec3 x0 = g.centre(b, c) - Vec3::Constant(0.5 * h);
+        std::vector<std::int64_t> ids;
+        static const int kCorner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                          {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+        for (const auto& o : kCorner) {
+          const Vec3 p = x0 + h * Vec3(o[0], o[1], o[2]);
+          const Key key{static_cast<long>(l), std::lround(2.0 * p.x() / h), std::lround(2.0 * p.y() / h),
+                        std::lround(2.0 * p.z() / h)};
+          auto [it, fresh] = corners.try_emplace(key, 0);
+          if (fresh) it->second = out.add_point(p);
+          ids.push_back(it->second);
+        }
+        out.add_cell(VtkCellType::kHexahedron, ids);
+        const Vec3 wc(b.w[0][c], b.w[1][c], b.w[2][c]);
+        w.insert(w.end(), {wc.x(), wc.y(), wc.z()});
+        wmag.push_back(wc.norm());
+        level.push_back(static_cast<double>(l));
+        size.push_back(h);
+      }
+  }
+  out.add_cell_array("vorticity", 3, std::move(w));
+  out.add_cell_array("vorticity_magnitude", 1, std::move(wmag));
+  out.add_cell_array("level", 1, std::move(level));
+  out.add_cell_array("cell_size", 1, std::move(size));
+  return true;
 }
 
 void VorticityTransportWake::diagnostics(WakeDiagnostics& out) const {

@@ -60,7 +60,11 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   bool takes_released() const override { return true; }
   /// The released rows become cells: a blade's near lattice must keep each row's shed side.
   Closure required_closure() const override { return Closure::kClosed; }
+  /// wake/vtm_cells.csv when write_cells_csv is set.
   void write_output(const std::string& dir, const rotorlab::Scene& scene) const override;
+  /// Every vortical cell of every level as a hexahedron (an unstructured grid), with cell data
+  /// vorticity (3) [1/s], vorticity_magnitude [1/s], level and cell_size h [m].
+  bool snapshot(const rotorlab::Scene& scene, rotorlab::VtkDataset& out) const override;
   /// Levels, cell sizes and counts per level, Σ ω h³ kept, deleted far away and removed in bodies.
   void diagnostics(rotorlab::WakeDiagnostics& out) const override;
 
@@ -135,5 +139,6 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   double time_external_ = 0, time_own_ = 0, time_sweep_ = 0, time_adapt_ = 0;  // [s]
   long sweeps_ = 0;
   int last_subcycles_ = 0;
+  bool write_cells_csv_ = false;
   long split_sweeps_ = 0;  // sub-cycles whose sweeps were split because the velocity grew within the step
 };

@@ -90,7 +90,10 @@ TEST(Outputs, LoadsCsvBladeMapsAndComposedConfig) {
             "rotor.CMz,vehicle.CFx,vehicle.CFy,vehicle.CFz,vehicle.CMx,vehicle.CMy,vehicle.CMz,"
             "control.rotor.theta0_deg,control.rotor.theta1c_deg,control.rotor.theta1s_deg");
   const std::string map = read_file(r.dir + "/blade/rotor.csv");
-  EXPECT_EQ(std::count(map.begin(), map.end(), '\n'), 2 + 24 * 10);
+  EXPECT_EQ(std::count(map.begin(), map.end(), '\n'), 1 + 24 * 10);  // header first, then the rows
+  EXPECT_EQ(map.substr(0, map.find('\n')), "psi_deg,r_over_R,inflow,alpha_deg,cl,cd,mach,gamma,dCT_dr");
+  const std::string meta = read_file(r.dir + "/blade/rotor.json");
+  EXPECT_NE(meta.find("\"revolutions\": 1"), std::string::npos) << meta;
   EXPECT_NE(read_file(r.dir + "/config.yaml").find("revolutions: 3"), std::string::npos);
 }
 

@@ -7,6 +7,7 @@
 #include <rotorlab/conventions.hpp>
 #include <rotorlab/types.hpp>
 #include <rotorlab/velocity_source.hpp>
+#include <rotorlab/vtk_xml.hpp>
 
 #include <string>
 #include <vector>
@@ -34,6 +35,11 @@ class ROTORLAB_VISIBLE Body : public VelocitySource {
   virtual Loads loads() const = 0;
   /// Writes surface output (C'_p, strengths) into `dir` (the run's body/ folder); called at the end.
   virtual void write_output(const std::string& dir) const {}
+  /// Describes the surface and its present results (C_p, C'_p means and last values, strengths)
+  /// as a dataset for a VTK snapshot (docs/output.md: DIR/vtk/body_<name>_<step>.vtp, listed in
+  /// DIR/vtk/body_<name>.pvd): fills `out` and returns true; false when it has none. Called after
+  /// the step's solve every output.vtk_every_steps steps and after the last one.
+  virtual bool snapshot(VtkDataset& out) const { return false; }
   /// Sets inside[i] = 1 for each point (3×N, global [m]) inside the body's closed surfaces and leaves
   /// the other entries alone (a wake keeps its vorticity out of there). Default: no interior.
   virtual void mark_interior(PointsIn points, std::vector<char>& inside) const {}

@@ -9,6 +9,7 @@
 #include <rotorlab/scene.hpp>
 #include <rotorlab/types.hpp>
 #include <rotorlab/velocity_source.hpp>
+#include <rotorlab/vtk_xml.hpp>
 
 #include <string>
 #include <utility>
@@ -46,6 +47,12 @@ class ROTORLAB_VISIBLE WakeModel : public VelocitySource {
   /// Writes model-specific output files (geometry, fields) into `dir` (the run's wake/ folder);
   /// called at the end.
   virtual void write_output(const std::string& dir, const Scene& scene) const {}
+  /// Describes the wake's present state as a dataset for a VTK snapshot (docs/output.md, the
+  /// kernel writes it as DIR/vtk/wake_<step>.vtp|.vtu and lists it in DIR/vtk/wake.pvd): fills
+  /// `out`, which may be set to either kind, and returns true; false when the model has no
+  /// geometry to show (uniform inflow). Called after advance() every output.vtk_every_steps steps
+  /// and after the last one.
+  virtual bool snapshot(const Scene& scene, VtkDataset& out) const { return false; }
   /// Appends the wake's diagnostics (see WakeDiagnostics); called at the end.
   virtual void diagnostics(WakeDiagnostics& out) const {}
 };

@@ -142,7 +142,7 @@ void rebase_paths(ConfigNode& n) {
 }
 
 const std::vector<std::string>& run_output_entries() {
-  static const std::vector<std::string> e{"summary.json", "loads.csv", "config.yaml", "blade", "wake", "body"};
+  static const std::vector<std::string> e{"summary.json", "loads.csv", "config.yaml", "blade", "wake", "body", "vtk"};
   return e;
 }
 

@@ -92,6 +92,9 @@ ParamSchema output_schema() {
   s.optional<bool>("blade_maps", true, "Write blade/<rotor>.csv azimuth × radius maps");
   s.optional<int>("blade_map_revs", 1, "Reference-rotor revolutions covered by the blade maps (the last ones)")
       .min(1);
+  s.optional<int>("vtk_every_steps", 0,
+                  "VTK snapshot (DIR/vtk/*.pvd series) every this many wake steps; 0: the last step only")
+      .min(0);
   return s;
 }
 
@@ -566,6 +569,7 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
                 std::to_string(kMaxSubsteps), "lower substeps, revolutions or steps_per_rev");
   c.blade_maps = op.get_or<bool>("blade_maps", true);
   c.blade_map_revs = op.get_or<int>("blade_map_revs", 1);
+  c.vtk_every_steps = op.get_or<int>("vtk_every_steps", 0);
   if (const ConfigNode* pl = root.find("plugins"); pl && !pl->is_seq())
     b.error(pl->loc, "plugins", "expected a list of plugin library files");
   if (const ConfigNode* q = root.find("quick"); q && !q->is_map())

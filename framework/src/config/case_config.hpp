@@ -80,6 +80,7 @@ struct CaseConfig {
   TimeConfig time;
   bool blade_maps = true;
   int blade_map_revs = 1;  ///< revolutions covered by the blade maps
+  int vtk_every_steps = 0;  ///< VTK snapshot interval in wake steps (0: the last step only)
   int map_stations = 0;  ///< 0: the blade model's stations
 };
 

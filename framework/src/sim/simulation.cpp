@@ -1,9 +1,11 @@
 #include "sim/simulation.hpp"
 
+#include "output/json_writer.hpp"
 #include "output/output_writer.hpp"
 
 #include <rotorlab/biot_savart.hpp>
 #include <rotorlab/momentum_theory.hpp>
+#include <rotorlab/vtk_xml.hpp>
 
 #include <omp.h>
 
@@ -16,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <unistd.h>
 
@@ -324,6 +327,9 @@ struct Simulation::Impl {
     t_wake += t0 - t1;
     record(n, st, csv);
     record_wake(n, st);
+    const long every = cfg.vtk_every_steps;
+    if (!opts.output_dir.empty() && ((every > 0 && (n + 1) % every == 0) || n + 1 == cfg.time.steps))
+      snapshot(n + 1, st.time);
     t_output += now() - t0;
     completed = n + 1;
   }
@@ -351,6 +357,88 @@ struct Simulation::Impl {
     wake_csv << "\n";
     wake_csv.flush();
     if (!wake_csv) throw Error("cannot write '" + path + "': " + std::strerror(errno));
+  }
+
+  // VTK snapshots (docs/output.md): DIR/vtk/<series>_<step>.vtp|.vtu, and DIR/vtk/<series>.pvd
+  // rewritten after each, so that a stopped run leaves a readable series.
+  std::map<std::string, VtkSeries> series;
+  void write_snapshot(const std::string& name, const VtkDataset& d, long step, double time) {
+    const fs::path dir = fs::path(opts.output_dir) / "vtk";
+    fs::create_directories(dir);
+    char num[32];
+    std::snprintf(num, sizeof num, "_%06ld", step);
+    const std::string file = name + num + d.extension();
+    write_vtk_xml((dir / file).string(), d);
+    VtkSeries& s = series[name];
+    s.add(time, file);
+    write_file_atomic((dir / (name + ".pvd")).string(), s.xml());
+  }
+
+  void snapshot(long step, double time) {
+    if (!surfaces.empty()) write_snapshot("blades", blade_dataset(), step, time);
+    if (wake) {
+      VtkDataset d;
+      if (wake->snapshot(scene, d)) write_snapshot("wake", d, step, time);
+    }
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      VtkDataset d;
+      if (bodies[i]->snapshot(d)) write_snapshot("body_" + cfg.bodies[i].name, d, step, time);
+    }
+  }
+
+  // Every rotor's blades as one quadrilateral per BladeSolution station: the chord (leading edge
+  // 0.25c ahead of the station's quarter-chord point along the direction of motion, tilted by
+  // the pitch θ) times the station width along the blade, with the station's results as cell data.
+  VtkDataset blade_dataset() const {
+    VtkDataset d;
+    std::vector<double> rotor, blade, r_over_R, gamma, cl, cd, cm, alpha, mach, inflow, force, velocity;
+    for (std::size_t i = 0; i < surfaces.size(); ++i) {
+      const BladeSolution& s = solutions[i];
+      const RotorSetup& su = setups[i];
+      const RotorState& state = scene.rotors[i].state;  // at the end of the step, before the trim update
+      for (int b = 0; b < s.blades; ++b) {
+        const double psi_b = su.blade_azimuth(state.psi, b);
+        const Vec3 rhat = su.blade_direction(psi_b), that = su.sense * su.e3.cross(rhat);
+        for (int j = 0; j < s.stations; ++j) {
+          const Eigen::Index k = b * s.stations + j;
+          const double c = su.chord(s.r(j)), theta = state.pitch(su, psi_b, s.r(j));
+          const Vec3 chord = std::cos(theta) * that + std::sin(theta) * su.e3, half = 0.5 * s.dr(j) * rhat;
+          const Vec3 le = s.position.col(k) + 0.25 * c * chord, te = s.position.col(k) - 0.75 * c * chord;
+          const std::int64_t p0 = d.add_point(le - half);
+          d.add_point(le + half);
+          d.add_point(te + half);
+          d.add_point(te - half);
+          d.add_cell(VtkCellType::kQuad, {p0, p0 + 1, p0 + 2, p0 + 3});
+          rotor.push_back(static_cast<double>(i));
+          blade.push_back(b);
+          r_over_R.push_back(s.r(j) / su.radius);
+          gamma.push_back(s.gamma(k));
+          cl.push_back(s.cl(k));
+          cd.push_back(s.cd(k));
+          cm.push_back(s.cm(k));
+          alpha.push_back(rad2deg(s.alpha(k)));
+          mach.push_back(s.mach(k));
+          inflow.push_back(s.inflow(k));
+          for (int q = 0; q < 3; ++q) {
+            force.push_back(s.force(q, k));
+            velocity.push_back(s.velocity(q, k));
+          }
+        }
+      }
+    }
+    d.add_cell_array("rotor", 1, std::move(rotor));
+    d.add_cell_array("blade", 1, std::move(blade));
+    d.add_cell_array("r_over_R", 1, std::move(r_over_R));
+    d.add_cell_array("gamma", 1, std::move(gamma));
+    d.add_cell_array("cl", 1, std::move(cl));
+    d.add_cell_array("cd", 1, std::move(cd));
+    d.add_cell_array("cm", 1, std::move(cm));
+    d.add_cell_array("alpha_deg", 1, std::move(alpha));
+    d.add_cell_array("mach", 1, std::move(mach));
+    d.add_cell_array("inflow", 1, std::move(inflow));
+    d.add_cell_array("force", 3, std::move(force));
+    d.add_cell_array("blade_velocity", 3, std::move(velocity));
+    return d;
   }
 
   std::string loads_path() const { return (fs::path(opts.output_dir) / "loads.csv").string(); }
@@ -420,13 +508,30 @@ struct Simulation::Impl {
     fs::create_directories(fs::path(opts.output_dir) / "blade");
     for (std::size_t i = 0; i < setups.size(); ++i) {
       std::ostringstream os;
-      os << "# blade 0 of rotor '" << setups[i].name << "' over the last " << cfg.blade_map_revs
-         << " reference revolution(s) (psi_deg unwrapped when more than one); dCT_dr = dC_T/d(r/R)"
-         << " on the reference basis; inflow = lambda (positive down through the disk)\n";
       os << "psi_deg,r_over_R,inflow,alpha_deg,cl,cd,mach,gamma,dCT_dr\n" << std::setprecision(8);
       for (const auto& r : maps[i])
         os << r.psi << "," << r.r << "," << r.inflow << "," << r.alpha << "," << r.cl << "," << r.cd
            << "," << r.mach << "," << r.gamma << "," << r.dct << "\n";
+      // The map's metadata beside it (the CSV itself is plain: its header is the first line).
+      JsonWriter j;
+      j.begin_object();
+      j.value("rotor", setups[i].name);
+      j.value("blade", 0);
+      j.value("revolutions", cfg.blade_map_revs);
+      j.value("psi_unwrapped", cfg.blade_map_revs > 1);
+      j.begin_object("columns");
+      j.value("psi_deg", "azimuth of blade 0 [deg], in [0, 360) or unwrapped when revolutions > 1");
+      j.value("r_over_R", "station radius / R [-]");
+      j.value("inflow", "inflow ratio lambda = -(u_onset . e3)/(Omega R), positive down through the disk [-]");
+      j.value("alpha_deg", "angle of attack [deg]");
+      j.value("cl", "section lift coefficient [-]");
+      j.value("cd", "section drag coefficient [-]");
+      j.value("mach", "section Mach number [-]");
+      j.value("gamma", "bound circulation [m^2/s]");
+      j.value("dCT_dr", "dC_T/d(r/R) on the reference basis [-]");
+      j.end_object();
+      j.end_object();
+      write_file_atomic((fs::path(opts.output_dir) / "blade" / (setups[i].name + ".json")).string(), j.str());
       write_file_atomic((fs::path(opts.output_dir) / "blade" / (setups[i].name + ".csv")).string(), os.str());
     }
   }
