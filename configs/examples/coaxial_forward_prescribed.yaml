@@ -2,8 +2,8 @@
 # at advance ratio 0.15 with the prescribed wake (issue 5): every blade of both rotors trails a tip
 # and a root vortex along a rigid skewed helix convected by the freestream plus the Glauert mean
 # inflow of the pair's combined thrust (the undistorted wake of the reference study §4.1,
-# figs. 4.1-4.2). Filaments: wake/upper_filaments.vtk, wake/lower_filaments.vtk (ParaView) and
-# wake/tip_vortex_paths.csv (x-y plot: tools/plot_prescribed_wake.py).
+# figs. 4.1-4.2). Filaments: vtk/wake.pvd (ParaView, both rotors) and wake/tip_vortex_paths.csv
+# (x-y plot: tools/plot_prescribed_wake.py).
 extends: coaxial_hover.yaml
 name: coaxial_forward_prescribed_mu015
 flight:

@@ -433,7 +433,7 @@ const std::map<std::string, const char*>& command_help() {
   static const std::map<std::string, const char*> h{
       {"run",
        "usage: rotorlab run CASE -o DIR [options]\n"
-       "Runs a case and writes loads.csv, blade/, wake/, body/, config.yaml and summary.json into DIR\n"
+       "Runs a case and writes loads.csv, blade/, wake/, body/, vtk/, config.yaml and summary.json into DIR\n"
        "(docs/output.md). Exit code 0 for a finished run (read summary.json's status), 1 for a failed\n"
        "run, 2 for bad input (nothing written).\n"
        "  -o, --output DIR     output directory; must not exist or be empty unless --force\n"
