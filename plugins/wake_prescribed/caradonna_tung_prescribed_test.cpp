@@ -34,8 +34,8 @@ TEST(CaradonnaTungPrescribed, Theta8ThrustAndSectionalLift) {
   const auto cl = sectional_cl(r.dir, "rotor", st);
   ASSERT_EQ(cl.size(), meas.size());
   for (const auto& [x, c] : meas) EXPECT_NEAR(cl.at(x) / c, 1.0, 0.10) << "r/R = " << x << ": C_L " << cl.at(x);
-  // the filaments are written (one VTK per rotor, the path CSV)
-  EXPECT_TRUE(std::filesystem::exists(r.dir + "/wake/rotor_filaments.vtk"));
+  // the filaments are written (the VTK series, the path CSV)
+  EXPECT_TRUE(std::filesystem::exists(r.dir + "/vtk/wake.pvd"));
   EXPECT_TRUE(std::filesystem::exists(r.dir + "/wake/tip_vortex_paths.csv"));
 }
 

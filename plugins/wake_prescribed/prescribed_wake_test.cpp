@@ -101,7 +101,7 @@ TEST(PrescribedWake, FastSummationAgreesWithDirectSum) {
 }
 
 // Output: one VTK polyline file per rotor, with one line per blade and filament, and the CSV.
-TEST(PrescribedWake, WritesVtkPolylinesAndPathCsv) {
+TEST(PrescribedWake, SnapshotHasThePolylinesAndPathCsvEveryNode) {
   pw_test::NullServices s;
   pw_test::OneRotor rotor(1.0, 100.0, 2, 0.2, 2.0);
   rotor.setup.name = "main";
