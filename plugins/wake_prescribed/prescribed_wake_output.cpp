@@ -23,26 +23,26 @@ double node_core(const PrescribedWake::Filament& f, Eigen::Index k) {
 
 bool PrescribedWake::snapshot(const Scene&, VtkDataset& out) const {
   out = VtkDataset(VtkDataset::Kind::kPolyData);
-  std::vector<double> gamma, core, age, rotor, blade, tip;
+  std::vector<double> node[3], line[3];  // gamma, core, age_deg per node; rotor, blade, tip per filament
   for (const auto& f : filaments_) {
     std::vector<std::int64_t> ids;
     for (Eigen::Index k = 0; k < f.points.cols(); ++k) {
       ids.push_back(out.add_point(f.points.col(k)));
-      gamma.push_back(node_gamma(f, k));
-      core.push_back(node_core(f, k));
-      age.push_back(rad2deg(f.age(k)));
+      node[0].push_back(node_gamma(f, k));
+      node[1].push_back(node_core(f, k));
+      node[2].push_back(rad2deg(f.age(k)));
     }
     out.add_cell(VtkCellType::kPolyLine, ids);
-    rotor.push_back(f.rotor);
-    blade.push_back(f.blade);
-    tip.push_back(f.root ? 0.0 : 1.0);
+    line[0].push_back(f.rotor);
+    line[1].push_back(f.blade);
+    line[2].push_back(f.root ? 0.0 : 1.0);
   }
-  out.add_point_array("gamma", 1, std::move(gamma));
-  out.add_point_array("core", 1, std::move(core));
-  out.add_point_array("age_deg", 1, std::move(age));
-  out.add_cell_array("rotor", 1, std::move(rotor));
-  out.add_cell_array("blade", 1, std::move(blade));
-  out.add_cell_array("tip", 1, std::move(tip));
+  const char* node_names[3] = {"gamma", "core", "age_deg"};
+  const char* line_names[3] = {"rotor", "blade", "tip"};
+  for (int q = 0; q < 3; ++q) {
+    out.add_point_array(node_names[q], 1, std::move(node[q]));
+    out.add_cell_array(line_names[q], 1, std::move(line[q]));
+  }
   return true;
 }
 

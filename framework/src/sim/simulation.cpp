@@ -390,8 +390,11 @@ struct Simulation::Impl {
   // 0.25c ahead of the station's quarter-chord point along the direction of motion, tilted by
   // the pitch θ) times the station width along the blade, with the station's results as cell data.
   VtkDataset blade_dataset() const {
+    static const char* kScalars[] = {"rotor", "blade", "r_over_R", "gamma", "cl", "cd", "cm", "alpha_deg", "mach", "inflow"};
+    constexpr int kN = sizeof kScalars / sizeof kScalars[0];
     VtkDataset d;
-    std::vector<double> rotor, blade, r_over_R, gamma, cl, cd, cm, alpha, mach, inflow, force, velocity;
+    std::vector<std::vector<double>> scalars(kN);
+    std::vector<double> force, velocity;
     for (std::size_t i = 0; i < surfaces.size(); ++i) {
       const BladeSolution& s = solutions[i];
       const RotorSetup& su = setups[i];
@@ -409,16 +412,9 @@ struct Simulation::Impl {
           d.add_point(te + half);
           d.add_point(te - half);
           d.add_cell(VtkCellType::kQuad, {p0, p0 + 1, p0 + 2, p0 + 3});
-          rotor.push_back(static_cast<double>(i));
-          blade.push_back(b);
-          r_over_R.push_back(s.r(j) / su.radius);
-          gamma.push_back(s.gamma(k));
-          cl.push_back(s.cl(k));
-          cd.push_back(s.cd(k));
-          cm.push_back(s.cm(k));
-          alpha.push_back(rad2deg(s.alpha(k)));
-          mach.push_back(s.mach(k));
-          inflow.push_back(s.inflow(k));
+          const double v[kN] = {static_cast<double>(i), static_cast<double>(b), s.r(j) / su.radius, s.gamma(k),
+                                s.cl(k), s.cd(k), s.cm(k), rad2deg(s.alpha(k)), s.mach(k), s.inflow(k)};
+          for (int q = 0; q < kN; ++q) scalars[q].push_back(v[q]);
           for (int q = 0; q < 3; ++q) {
             force.push_back(s.force(q, k));
             velocity.push_back(s.velocity(q, k));
@@ -426,16 +422,7 @@ struct Simulation::Impl {
         }
       }
     }
-    d.add_cell_array("rotor", 1, std::move(rotor));
-    d.add_cell_array("blade", 1, std::move(blade));
-    d.add_cell_array("r_over_R", 1, std::move(r_over_R));
-    d.add_cell_array("gamma", 1, std::move(gamma));
-    d.add_cell_array("cl", 1, std::move(cl));
-    d.add_cell_array("cd", 1, std::move(cd));
-    d.add_cell_array("cm", 1, std::move(cm));
-    d.add_cell_array("alpha_deg", 1, std::move(alpha));
-    d.add_cell_array("mach", 1, std::move(mach));
-    d.add_cell_array("inflow", 1, std::move(inflow));
+    for (int q = 0; q < kN; ++q) d.add_cell_array(kScalars[q], 1, std::move(scalars[q]));
     d.add_cell_array("force", 3, std::move(force));
     d.add_cell_array("blade_velocity", 3, std::move(velocity));
     return d;
