@@ -28,14 +28,14 @@ Cells read_cells(const std::string& path) {
   Cells c;
   std::ifstream f(path);
   std::string line;
-  std::getline(f, line);  // "# vtm wake cells ..., h = H m"
-  c.h = std::stod(line.substr(line.find("h =") + 3));
-  std::getline(f, line);  // header
+  std::getline(f, line);  // header x,y,z,wx,wy,wz,h
+  c.h = 1e300;             // the finest level's h
   while (std::getline(f, line)) {
     std::istringstream is(line);
-    double v[6];
+    double v[7];
     char comma;
-    is >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3] >> comma >> v[4] >> comma >> v[5];
+    is >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3] >> comma >> v[4] >> comma >> v[5] >> comma >> v[6];
+    c.h = std::min(c.h, v[6]);
     c.x.push_back(v[0]); c.y.push_back(v[1]); c.z.push_back(v[2]);
     c.w.push_back(std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]));
   }
@@ -88,7 +88,8 @@ std::pair<double, double> first_passage(const Cells& c, double R, double blade_d
 // not descend (z = 0) or descended twice as fast fails at 180°. (After the blade passage the VTM
 // vortex descends about 1.5 times faster than measured: docs/vtm.md.)
 TEST(CaradonnaTungVtm, Theta8ThrustSectionalLiftAndTipVortexTrajectory) {
-  const RunOutput r = run_case(kCase);  // CI=true runs the case's quick: block (4 revolutions)
+  // CI=true runs the case's quick: block (4 revolutions); the cells for the wake geometry
+  const RunOutput r = run_case(kCase, {"wake.write_cells_csv=true"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const double ct = summary_value(r.dir, "rotor", "CT");
   RecordProperty("CT", std::to_string(ct));
