@@ -527,7 +527,8 @@ void VorticityTransportWake::write_output(const std::string& dir, const Scene&) 
 bool VorticityTransportWake::snapshot(const Scene&, VtkDataset& out) const {
   // Every vortical cell as a hexahedron; cells of one level share their corner points (keyed by
   // the corner's position in units of h/2, distinct for distinct corners of a level's lattice).
-  out = VtkDataset(VtkDataset::Kind::kUnstructuredGrid);
+  // Float32 in the file (a field to look at): half the bytes of Float64 for points and arrays.
+  out = VtkDataset(VtkDataset::Kind::kUnstructuredGrid, VtkDataset::Precision::kFloat32);
   struct Key {
     long l, i, j, k;
     bool operator==(const Key& o) const { return l == o.l && i == o.i && j == o.j && k == o.k; }

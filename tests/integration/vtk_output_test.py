@@ -178,15 +178,16 @@ for step, t, ds in snaps:
     # corners are shared: fewer than 8 points per cell, at least one more than the cells
     check(n < ds.GetNumberOfPoints() < 8 * n, "vtm step %d: %d points for %d cells" % (step, ds.GetNumberOfPoints(), n))
     _, c = layout(ds, {}, cells, "vtm step %d" % step)
-    near(float(np.sum(c["vorticity_magnitude"][1] * c["cell_size"][1] ** 3)), float(history[step]["vorticity_abs_m3_s"]),
-         1e-8, "vtm step %d: sum |omega| h^3 against history.csv (10 digits)" % step)
+    near(float(np.sum(c["vorticity_magnitude"][1].astype(float) * c["cell_size"][1].astype(float) ** 3)), float(history[step]["vorticity_abs_m3_s"]),
+         1e-6, "vtm step %d: sum |omega| h^3 against history.csv (Float32 cells)" % step)
 check(ds.GetNumberOfCells() == int(wake["vortical_cells"]), "vtm last snapshot: %d cells, summary.json %d"
       % (ds.GetNumberOfCells(), int(wake["vortical_cells"])))
-near(float(np.max(np.abs(np.linalg.norm(c["vorticity"][1], axis=1) - c["vorticity_magnitude"][1]))) + 1.0, 1.0, 1e-12,
-     "vtm: vorticity_magnitude is |vorticity|")
-near(float(c["cell_size"][1].min()), float(wake["level0_cell_size_m"]), 1e-12, "vtm: cell_size of level 0")
+wmag = c["vorticity_magnitude"][1].astype(float)
+same(np.linalg.norm(c["vorticity"][1].astype(float), axis=1), wmag, "vtm: vorticity_magnitude is |vorticity|", digits=6)
+near(float(c["cell_size"][1].min()), float(wake["level0_cell_size_m"]), 1e-7, "vtm: cell_size of level 0 (Float32)")
+check(str(c["vorticity"][1].dtype) == "float32", "vtm: the cells are Float32 (%s)" % c["vorticity"][1].dtype)
 b = ds.GetCell(0).GetBounds()
-near(b[1] - b[0], float(wake["level0_cell_size_m"]), 1e-9, "vtm: the first hexahedron's x extent is h")
+near(b[1] - b[0], float(wake["level0_cell_size_m"]), 1e-6, "vtm: the first hexahedron's x extent is h")
 
 print("vtk_output_test: %d checks, %d failed" % (checks, len(failures)))
 sys.exit(1 if failures else 0)

@@ -7,10 +7,11 @@
 //   * Kind::kPolyData → .vtp (<PolyData>): cells are polylines (<Lines>) and polygons (<Polys>);
 //     the lines must come before the polygons, as VTK numbers a PolyData's cells that way;
 //   * Kind::kUnstructuredGrid → .vtu (<UnstructuredGrid>): any VTK cell type (hexahedra, quads …).
-// Every array is written, points and arrays as Float64, connectivity and offsets as Int64, cell
-// types as UInt8, each as an inline base64 <DataArray format="binary"> with a UInt64 byte-count
-// header (header_type="UInt64", byte_order="LittleEndian", no compression): about 4/3 of the raw
-// size, a quarter of the ASCII text. A vector array has 3 components (NumberOfComponents="3").
+// Every array is written, points and arrays as Float64 (or Float32 for a dataset made with
+// Precision::kFloat32), connectivity and offsets as Int32 (Int64 beyond 2^31 − 1), cell types as
+// UInt8, each as an inline base64 <DataArray format="binary"> with a UInt64 byte-count header
+// (header_type="UInt64", byte_order="LittleEndian", no compression): 4/3 of the raw size. A vector
+// array has 3 components (NumberOfComponents="3").
 // A VtkSeries is a ParaView collection (.pvd): one <DataSet timestep="t" file="…"/> per
 // snapshot, with t the simulation time [s] and file names relative to the .pvd file.
 #pragma once
@@ -44,7 +45,10 @@ struct VtkArray {
 class ROTORLAB_API VtkDataset {
  public:
   enum class Kind { kPolyData, kUnstructuredGrid };
-  explicit VtkDataset(Kind kind = Kind::kPolyData) : kind_(kind) {}
+  /// How points and arrays are stored in the file (values are held as double either way).
+  enum class Precision { kFloat64, kFloat32 };
+  explicit VtkDataset(Kind kind = Kind::kPolyData, Precision precision = Precision::kFloat64)
+      : kind_(kind), precision_(precision) {}
   Kind kind() const { return kind_; }
   /// ".vtp" or ".vtu".
   const char* extension() const { return kind_ == Kind::kPolyData ? ".vtp" : ".vtu"; }
@@ -72,6 +76,7 @@ class ROTORLAB_API VtkDataset {
   void check_array(const std::vector<VtkArray>& list, const std::string& name, int components,
                    std::size_t values, std::size_t count, const char* what) const;
   Kind kind_;
+  Precision precision_;
   std::vector<double> coordinates_;
   std::vector<std::int64_t> connectivity_, offsets_;
   std::vector<std::uint8_t> types_;

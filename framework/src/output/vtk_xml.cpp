@@ -5,6 +5,7 @@
 #include <rotorlab/error.hpp>
 #include <rotorlab/output_file.hpp>
 
+#include <cstdint>
 #include <cstring>
 #include <iomanip>
 #include <sstream>
@@ -45,10 +46,26 @@ void data_array(std::ostringstream& os, const char* type, const std::string& nam
   os << " format=\"binary\">\n          " << base64_encode(bytes.data(), bytes.size()) << "\n        </DataArray>\n";
 }
 
-void arrays(std::ostringstream& os, const char* tag, const std::vector<VtkArray>& list) {
+// Real values as Float64, or rounded to Float32.
+void reals(std::ostringstream& os, bool single, const std::string& name, int components, const std::vector<double>& v) {
+  if (single)
+    data_array(os, "Float32", name, components, std::vector<float>(v.begin(), v.end()));
+  else
+    data_array(os, "Float64", name, components, v);
+}
+
+void arrays(std::ostringstream& os, bool single, const char* tag, const std::vector<VtkArray>& list) {
   os << "      <" << tag << ">\n";
-  for (const VtkArray& a : list) data_array(os, "Float64", a.name, a.components, a.values);
+  for (const VtkArray& a : list) reals(os, single, a.name, a.components, a.values);
   os << "      </" << tag << ">\n";
+}
+
+// Indices as Int32 when they fit (every dataset rotorlab writes), else Int64.
+void indices(std::ostringstream& os, bool narrow, const char* name, const std::vector<std::int64_t>& v) {
+  if (narrow)
+    data_array(os, "Int32", name, 1, std::vector<std::int32_t>(v.begin(), v.end()));
+  else
+    data_array(os, "Int64", name, 1, v);
 }
 
 bool polygon(VtkCellType t) {
@@ -158,10 +175,13 @@ std::string VtkDataset::xml() const {
   else
     os << " NumberOfCells=\"" << cells() << "\"";
   os << ">\n";
-  arrays(os, "PointData", point_data_);
-  arrays(os, "CellData", cell_data_);
+  const bool single = precision_ == Precision::kFloat32;
+  const bool narrow = connectivity_.size() <= static_cast<std::size_t>(INT32_MAX) &&
+                      points() <= static_cast<std::size_t>(INT32_MAX);
+  arrays(os, single, "PointData", point_data_);
+  arrays(os, single, "CellData", cell_data_);
   os << "      <Points>\n";
-  data_array(os, "Float64", "Points", 3, coordinates_);
+  reals(os, single, "Points", 3, coordinates_);
   os << "      </Points>\n";
   auto cell_block = [&](const char* tag, std::size_t a, std::size_t b, bool with_types) {
     const std::int64_t base = a > 0 ? offsets_[a - 1] : 0;
@@ -170,8 +190,8 @@ std::string VtkDataset::xml() const {
     std::vector<std::int64_t> off;
     for (std::size_t i = a; i < b; ++i) off.push_back(offsets_[i] - base);
     os << "      <" << tag << ">\n";
-    data_array(os, "Int64", "connectivity", 1, conn);
-    data_array(os, "Int64", "offsets", 1, off);
+    indices(os, narrow, "connectivity", conn);
+    indices(os, narrow, "offsets", off);
     if (with_types) data_array(os, "UInt8", "types", 1, std::vector<std::uint8_t>(types_.begin() + a, types_.begin() + b));
     os << "      </" << tag << ">\n";
   };

@@ -57,24 +57,37 @@ TEST(VtkXml, TinyPolyDataHasTheExactText) {
             "        </DataArray>\n"
             "      </Points>\n"
             "      <Lines>\n"
-            "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"binary\">\n"
-            "          EAAAAAAAAAAAAAAAAAAAAAEAAAAAAAAA\n"
+            "        <DataArray type=\"Int32\" Name=\"connectivity\" format=\"binary\">\n"
+            "          CAAAAAAAAAAAAAAAAQAAAA==\n"
             "        </DataArray>\n"
-            "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"binary\">\n"
-            "          CAAAAAAAAAACAAAAAAAAAA==\n"
+            "        <DataArray type=\"Int32\" Name=\"offsets\" format=\"binary\">\n"
+            "          BAAAAAAAAAACAAAA\n"
             "        </DataArray>\n"
             "      </Lines>\n"
             "      <Polys>\n"
-            "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"binary\">\n"
+            "        <DataArray type=\"Int32\" Name=\"connectivity\" format=\"binary\">\n"
             "          AAAAAAAAAAA=\n"
             "        </DataArray>\n"
-            "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"binary\">\n"
+            "        <DataArray type=\"Int32\" Name=\"offsets\" format=\"binary\">\n"
             "          AAAAAAAAAAA=\n"
             "        </DataArray>\n"
             "      </Polys>\n"
             "    </Piece>\n"
             "  </PolyData>\n"
             "</VTKFile>\n");
+}
+
+TEST(VtkXml, SinglePrecisionWritesFloat32) {
+  VtkDataset d(VtkDataset::Kind::kPolyData, VtkDataset::Precision::kFloat32);
+  d.add_point(Vec3(0, 0, 0));
+  d.add_point(Vec3(1, 0, 0));
+  d.add_cell(VtkCellType::kPolyLine, {0, 1});
+  d.add_point_array("gamma", 1, {1.5, -2.0});
+  const std::string x = d.xml();
+  EXPECT_NE(x.find("<DataArray type=\"Float32\" Name=\"gamma\" format=\"binary\">\n          CAAAAAAAAAAAAMA/AAAAwA==\n"),
+            std::string::npos) << x;
+  EXPECT_NE(x.find("<DataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"3\" format=\"binary\">\n"
+                   "          GAAAAAAAAAAAAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAA=\n"), std::string::npos) << x;
 }
 
 TEST(VtkXml, RefusesMismatchedArraysAndLinesAfterPolygons) {
