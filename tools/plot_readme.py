@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt
 
 
 def blade_map(d):
-    rows = [r for r in csv.DictReader(l for l in open(d + "/blade/rotor.csv") if not l.startswith("#"))]
+    rows = list(csv.DictReader(open(d + "/blade/rotor.csv")))
     psi0 = rows[0]["psi_deg"]
     rows = [r for r in rows if r["psi_deg"] == psi0]
     return [float(r["r_over_R"]) for r in rows], [float(r["cl"]) for r in rows]

@@ -119,7 +119,7 @@ TEST(AbcPropulsorPrescribed, PrandtlTipLossDoubleCountsResolvedTipVortices) {
   std::string line;
   double min_inflow = 1e9;
   while (std::getline(f, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'p') continue;
+    if (line.empty() || line[0] == 'p') continue;  // the header
     std::stringstream ss(line);
     std::string cell;
     std::vector<double> v;

@@ -64,7 +64,7 @@ std::map<double, double> station_means(const std::string& dir, const std::string
   std::string line;
   std::map<double, std::pair<double, int>> acc;  // r/R → (Σ value, count)
   while (std::getline(f, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'p') continue;
+    if (line.empty() || line[0] == 'p') continue;  // the header
     std::stringstream ss(line);
     std::vector<double> v;
     std::string cell;
