@@ -149,3 +149,12 @@ rotorlab_threads_test(threads_agree_ct_vtm configs/validation/caradonna_tung_hov
 rotorlab_threads_test(threads_agree_abc_full configs/abc/full.yaml ${abc_1rev})
 rotorlab_threads_test(threads_agree_abc_full_prescribed configs/abc/full.yaml ${abc_1rev} --unset wake
   --set wake.type=prescribed_wake --set wake.revolutions=1.5 --set blade.tip_loss=none)
+
+# The VTK series of three small runs read with VTK's own Python readers (python3-vtk9 from
+# /usr/bin/python3): snapshot steps and times, array names and components, cell and point counts
+# against the runs' CSV files and summary.json.
+if(TARGET wake_prescribed AND TARGET wake_vtm AND TARGET body_vortex_panels AND TARGET blade_weissinger_l)
+  add_test(NAME vtk_output_series COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/vtk_output_test.py
+    $<TARGET_FILE:rotorlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/vtk_out)
+  set_tests_properties(vtk_output_series PROPERTIES LABELS integration TIMEOUT 300)
+endif()

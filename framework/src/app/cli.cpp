@@ -153,7 +153,7 @@ void rebase_paths(ConfigNode& n) {
 }
 
 const std::vector<std::string>& run_output_entries() {
-  static const std::vector<std::string> e{"summary.json", "loads.csv", "config.yaml", "blade", "wake", "body"};
+  static const std::vector<std::string> e{"summary.json", "loads.csv", "config.yaml", "blade", "wake", "body", "vtk"};
   return e;
 }
 
@@ -453,7 +453,7 @@ const std::map<std::string, const char*>& command_help() {
   static const std::map<std::string, const char*> h{
       {"run",
        "usage: rotorlab run CASE -o DIR [options]\n"
-       "Runs a case and writes loads.csv, blade/, wake/, body/, config.yaml and summary.json into DIR\n"
+       "Runs a case and writes loads.csv, blade/, wake/, body/, vtk/, config.yaml and summary.json into DIR\n"
        "(docs/output.md). Exit code 0 for a finished run (read summary.json's status), 1 for a failed\n"
        "run, 2 for bad input (nothing written).\n"
        "  -o, --output DIR     output directory; must not exist or be empty unless --force\n"
