@@ -82,3 +82,7 @@ rotorlab_add_test(kernel_test SOURCES
 if(TARGET kernel_test)
   target_include_directories(kernel_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 endif()
+
+# The MPI pool of `rotorlab sweep` and `rotorlab study` (src/sweep/mpi_pool.cpp): its own library,
+# loaded only by a process that an MPI launcher started, so that no other command loads MPI.
+include(${CMAKE_CURRENT_SOURCE_DIR}/src/sweep/mpi.cmake)

@@ -12,8 +12,9 @@ case "$mode" in run|test|build) ;; *) echo "usage: bash tools/bootstrap.sh run|t
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ROTORLAB_BUILD_DIR:-$root/build}
 
+# libopenmpi-dev, openmpi-bin: sweeps and studies under mpirun (librotorlab_mpi.so and its tests)
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev nlohmann-json3-dev libcli11-dev
-          libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy)
+          libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy libopenmpi-dev openmpi-bin)
 # test mode also builds the libFuzzer targets with clang (tools/sanitize.sh) and reads the VTK
 # output with VTK's own Python readers (python3-vtk9, tests/integration/vtk_output_test.py)
 if [ "$mode" = test ]; then packages+=(clang-14 libclang-rt-14-dev libomp-14-dev python3-vtk9); fi

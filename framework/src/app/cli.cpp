@@ -44,8 +44,9 @@ const char* kUsage =
     "  run CASE -o DIR [--set path=value]... [--unset path]... [--quick] [--quiet] [--force]\n"
     "                                                               run a case\n"
     "  check CASE [--set path=value]... [--unset path]... [--quick] validate a case, run nothing\n"
-    "  study STUDY -o DIR [--quick] [--quiet] [--force]             run variants and write a report\n"
+    "  study STUDY -o DIR [-j N] [--quick] [--quiet] [--force]      run variants and write a report\n"
     "  sweep SWEEP -o DIR [-j N] [--quick] [--force] [--quiet]      one case at many points, one table\n"
+    "  (study and sweep also run under mpirun / srun, over the MPI ranks: docs/sweeps.md)\n"
     "  plugins                                                      list plugin types\n"
     "  describe TYPE|case [--markdown|--json]                       parameters of a type\n"
     "  describe --all [--markdown]                                  every type (docs/plugins.md)\n"
@@ -471,8 +472,12 @@ const std::map<std::string, const char*>& command_help() {
        "  --quick              apply the case's quick: block\n"},
       {"study",
        "usage: rotorlab study STUDY -o DIR [options]\n"
-       "Runs the variants of a study file into DIR/<variant> and writes DIR/report.md.\n"
+       "       mpirun -np R rotorlab study STUDY -o DIR [options]\n"
+       "Runs the variants of a study file into DIR/<variant> (messages in DIR/<variant>.log) and writes\n"
+       "DIR/report.md. Under mpirun the variants are spread over the ranks; DIR must be shared.\n"
        "  -o, --output DIR     output directory; must not exist or be empty unless --force\n"
+       "  -j, --jobs N         variants run at once (per MPI rank; default 1)\n"
+       "  --threads N          OpenMP threads of each variant (default: the allocation / N)\n"
        "  --quick              every variant at its quick resolution (and the study's quick sets)\n"
        "  --force              replace an earlier study's outputs\n"
        "  --only NAME          run one variant again, then rewrite the report\n"
@@ -480,11 +485,16 @@ const std::map<std::string, const char*>& command_help() {
        "  --quiet              no progress on stderr\n"},
       {"sweep",
        "usage: rotorlab sweep SWEEP.yaml -o DIR [options]\n"
+       "       mpirun -np R rotorlab sweep SWEEP.yaml -o DIR [options]\n"
        "Runs a case at every point of the swept parameters (docs/sweeps.md) into DIR/points/NNNN, writes\n"
        "DIR/sweep.csv (one row per point: exit code, status, swept values, every number of its\n"
        "summary.json) and the plot the sweep file asks for. Exit 0 when every point ran, 1 otherwise.\n"
+       "Under mpirun the points are handed out to the ranks as they become free; rank 0 writes the table.\n"
        "  -o, --output DIR     output directory; must not exist or be empty unless --force\n"
-       "  -j, --jobs N         points run at once (each with OMP_NUM_THREADS = threads / N)\n"
+       "  -j, --jobs N         points run at once (per MPI rank; default 1)\n"
+       "  --threads N          OpenMP threads of each point (default: the allocation / N; the\n"
+       "                       allocation is OMP_NUM_THREADS, else this process's CPUs, under MPI at\n"
+       "                       most the machine's CPUs / the ranks on it)\n"
        "  --quick              every point at the case's quick resolution\n"
        "  --force              replace an earlier sweep's outputs\n"
        "  --quiet              no progress on stderr\n"},

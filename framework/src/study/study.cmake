@@ -8,7 +8,7 @@ set_source_files_properties(src/study/study.cpp PROPERTIES
 rotorlab_add_test(study_test SOURCES src/study/study_test.cpp LABELS integration)
 if(TARGET study_test)
   target_include_directories(study_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  add_dependencies(study_test wake_uniform_inflow blade_element trim_dynamic)
+  add_dependencies(study_test rotorlab wake_uniform_inflow blade_element trim_dynamic)
 endif()
 # The report's numerical kernels (A.7 decomposition, spectra) are Python: tested with unittest.
 if(ROTORLAB_BUILD_TESTS AND EXISTS /usr/bin/python3)

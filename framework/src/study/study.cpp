@@ -1,15 +1,16 @@
 #include "study/study.hpp"
 
-#include "app/cli.hpp"
 #include "config/diagnostics.hpp"
 #include "config/text_file.hpp"
 #include "config/yaml_loader.hpp"
 #include "output/json_writer.hpp"
 #include "output/output_writer.hpp"
+#include "sweep/point_pool.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <set>
 
 namespace fs = std::filesystem;
@@ -18,7 +19,9 @@ namespace rotorlab {
 namespace {
 
 const char* kStudyUsage =
-    "usage: rotorlab study STUDY.yaml -o DIR [--quick] [--quiet] [--force] [--only NAME] [--report-only]\n";
+    "usage: rotorlab study STUDY.yaml -o DIR [-j N] [--threads N] [--quick] [--quiet] [--force] [--only NAME]\n"
+    "                      [--report-only]\n"
+    "       mpirun -np R rotorlab study STUDY.yaml -o DIR [-j N] [--threads N] ...\n";
 
 struct Variant {
   std::string name, label, file;  // file: absolute case path
@@ -225,8 +228,11 @@ std::string tools_dir() {
 #endif
 }
 
-int study_main(const std::vector<std::string>& args) {
+namespace {
+
+int study_root(const std::vector<std::string>& args, PointPool& pool) {
   std::string file, out, only;
+  PoolOptions opt;
   bool quick = false, quiet = false, report_only = false, force = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -236,6 +242,9 @@ int study_main(const std::vector<std::string>& args) {
     } else if (a == "--only") {
       if (++i >= args.size()) return std::fprintf(stderr, "rotorlab: error: --only needs a variant\n%s", kStudyUsage), 2;
       only = args[i];
+    } else if (a == "-j" || a == "--jobs" || a == "--threads") {
+      const std::string err = parse_pool_option(args, i, opt);
+      if (!err.empty()) return std::fprintf(stderr, "rotorlab: error: %s\n%s", err.c_str(), kStudyUsage), 2;
     } else if (a == "--quick") {
       quick = true;
     } else if (a == "--quiet") {
@@ -245,7 +254,8 @@ int study_main(const std::vector<std::string>& args) {
     } else if (a == "--force") {
       force = true;
     } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "rotorlab: error: unknown option '%s'; valid: -o, --quick, --quiet, --force, --only, --report-only\n%s",
+      std::fprintf(stderr, "rotorlab: error: unknown option '%s'; valid: -o, -j, --threads, --quick, --quiet, --force, --only, "
+                   "--report-only\n%s",
                    a.c_str(), kStudyUsage);
       return 2;
     } else if (file.empty()) {
@@ -273,23 +283,49 @@ int study_main(const std::vector<std::string>& args) {
   fs::create_directories(out);
   bool failed = false;
   if (!report_only) {
+    // every variant is a child `rotorlab run` with its messages in DIR/<variant>.log
+    const std::string exe = point_executable();
+    std::vector<PointJob> jobs;
+    std::vector<std::size_t> which;
     for (std::size_t k = 0; k < s.variants.size(); ++k) {
-      Variant& v = s.variants[k];
+      const Variant& v = s.variants[k];
       if (!only.empty() && v.name != only) continue;
-      std::vector<std::string> run{"run", v.file, "-o", (fs::path(out) / v.name).string(), "--force"};
-      for (const auto& x : v.unsets) run.push_back("--unset"), run.push_back(x);
-      for (const auto& x : v.sets) run.push_back("--set"), run.push_back(x);
+      const fs::path dir = fs::absolute(out) / v.name;
+      PointJob job;
+      job.argv = {exe, "run", v.file, "-o", dir.string(), "--force"};
+      for (const auto& x : v.unsets) job.argv.push_back("--unset"), job.argv.push_back(x);
+      for (const auto& x : v.sets) job.argv.push_back("--set"), job.argv.push_back(x);
       if (quick) {
-        for (const auto& x : s.quick_sets) run.push_back("--set"), run.push_back(x);
-        run.push_back("--quick");
+        for (const auto& x : s.quick_sets) job.argv.push_back("--set"), job.argv.push_back(x);
+        job.argv.push_back("--quick");
       }
-      if (quiet) run.push_back("--quiet");
-      std::fprintf(stderr, "[rotorlab] study %s: variant %zu/%zu '%s' (%s)\n", s.name.c_str(), k + 1,
-                   s.variants.size(), v.name.c_str(), v.file.c_str());
-      v.exit_code = cli_main(run);
-      if (v.exit_code != 0) {
+      if (quiet) job.argv.push_back("--quiet");
+      job.log = dir.string() + ".log";
+      jobs.push_back(std::move(job));
+      which.push_back(k);
+    }
+    std::fprintf(stderr, "[rotorlab] study %s: %zu variant%s, %s\n", s.name.c_str(), jobs.size(), jobs.size() == 1 ? "" : "s",
+                 pool.describe(opt).c_str());
+    const auto results = pool.run(jobs, opt, [&](std::size_t i, const PointResult& r) {
+      const Variant& v = s.variants[which[i]];
+      if (r.exit_code != 0)
+        std::fprintf(stderr, "[rotorlab] study: variant '%s' failed (exit %d%s%s; its messages: %s); continuing\n",
+                     v.name.c_str(), r.exit_code, r.where.empty() ? "" : ", ", r.where.c_str(), jobs[i].log.c_str());
+      else if (!quiet)
+        std::fprintf(stderr, "[rotorlab] study: variant '%s' done%s%s\n", v.name.c_str(), r.where.empty() ? "" : " on ",
+                     r.where.c_str());
+    });
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      Variant& v = s.variants[which[i]];
+      v.exit_code = results[i].exit_code;
+      failed = failed || v.exit_code != 0;
+      // the report reads the run folders: under MPI they must be on a file system rank 0 sees
+      if (v.exit_code == 0 && !fs::exists(fs::path(out) / v.name / "summary.json")) {
+        std::fprintf(stderr,
+                     "rotorlab: error: variant '%s' ran (%s) but %s/%s/summary.json is not here: the report needs every "
+                     "variant's folder, so DIR must be on a file system that all MPI ranks share\n",
+                     v.name.c_str(), results[i].where.c_str(), out.c_str(), v.name.c_str());
         failed = true;
-        std::fprintf(stderr, "[rotorlab] study: variant '%s' failed (exit %d); continuing\n", v.name.c_str(), v.exit_code);
       }
     }
   }
@@ -308,6 +344,13 @@ int study_main(const std::vector<std::string>& args) {
   }
   std::fprintf(stderr, "[rotorlab] study: wrote %s/report.md\n", out.c_str());
   return failed ? 1 : 0;
+}
+
+}  // namespace
+
+int study_main(const std::vector<std::string>& args) {
+  const std::unique_ptr<PointPool> pool = make_point_pool();
+  return run_on_pool(*pool, [&] { return study_root(args, *pool); });
 }
 
 }  // namespace rotorlab

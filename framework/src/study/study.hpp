@@ -2,10 +2,13 @@
 // command (reference study §1.4, chapter 4, appendix A).
 //
 // A study file lists variants, each a case file plus `--set`-style overrides (the three ABC
-// configurations, or one configuration under two wake models). Every variant is run as
-// `rotorlab run CASE -o DIR/<name> [--set ...] [--quick]`, sequentially (the kernel already uses
-// both cores inside a run). Then DIR/study.json (the manifest: variants, their run folders and
-// exit status, difference pairs, report options) is written and the report script
+// configurations, or one configuration under two wake models). Every variant is a child process
+// `rotorlab run CASE -o DIR/<name> --force [--set ...] [--quick]` with its messages in
+// DIR/<name>.log, run by the pool of point_pool.hpp: one at a time with all the threads (the
+// default), N at once with -j N, or over the ranks of an MPI job (mpirun; DIR shared by the
+// ranks, since the report reads every variant's folder). Then DIR/study.json (the manifest:
+// variants, their run folders and exit status, difference pairs, report options) is written and
+// the report script
 // tools/study_report.py is run with Debian's /usr/bin/python3 (matplotlib) to write
 // DIR/report.md and DIR/figures/*.png (docs/abc_configuration.md). The study file:
 //
@@ -19,9 +22,10 @@
 //            propulsor_revolutions: 17, main_revolutions: 4}   # optional
 //   quick: {set: ["time.revolutions=20"]}      # optional: extra overrides with --quick / CI=true
 //
-// Options: --quick, --quiet, --only NAME (run one variant, keep the others' folders),
-// --report-only (rerun only the report on existing run folders). Exit code: 0 when every variant
-// ran and the report was written, 1 when a variant or the report failed, 2 for bad input.
+// Options: -j N, --threads N (as for a sweep), --quick, --quiet, --only NAME (run one variant,
+// keep the others' folders), --report-only (rerun only the report on existing run folders). Exit
+// code: 0 when every variant ran and the report was written, 1 when a variant or the report
+// failed, 2 for bad input.
 #pragma once
 #include <string>
 #include <vector>

@@ -5,6 +5,8 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -45,6 +47,9 @@ double json_number(const std::string& s, const std::string& key, std::size_t fro
 }
 
 const std::string kSrc = ROTORLAB_SOURCE_DIR;
+
+// The variants run as child processes of the rotorlab command, not of this test binary.
+const bool kExe = setenv("ROTORLAB_EXE", (std::string(ROTORLAB_BINARY_DIR) + "/bin/rotorlab").c_str(), 1) == 0;
 
 }  // namespace
 

@@ -1,6 +1,6 @@
 # `rotorlab sweep` (issue 18): one case at many points, in parallel child processes, one table.
 # Included by framework/CMakeLists.txt; paths are relative to framework/.
-list(APPEND ROTORLAB_KERNEL_SOURCES src/sweep/sweep.cpp)
+list(APPEND ROTORLAB_KERNEL_SOURCES src/sweep/sweep.cpp src/sweep/point_pool.cpp)
 
 rotorlab_add_test(sweep_test SOURCES src/sweep/sweep_test.cpp LABELS integration)
 if(TARGET sweep_test)

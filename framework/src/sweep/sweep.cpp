@@ -4,26 +4,18 @@
 #include "config/yaml_loader.hpp"
 #include "output/output_writer.hpp"
 #include "study/study.hpp"
+#include "sweep/point_pool.hpp"
 
 #include <nlohmann/json.hpp>
-#include <fcntl.h>
-#include <omp.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -31,7 +23,8 @@ namespace rotorlab {
 namespace {
 
 const char* kSweepUsage =
-    "usage: rotorlab sweep SWEEP.yaml -o DIR [-j N] [--quick] [--force] [--quiet]\n";
+    "usage: rotorlab sweep SWEEP.yaml -o DIR [-j N] [--threads N] [--quick] [--force] [--quiet]\n"
+    "       mpirun -np R rotorlab sweep SWEEP.yaml -o DIR [-j N] [--threads N] ...\n";
 
 std::string number(double v) {
   char b[32];
@@ -203,21 +196,20 @@ Sweep read_sweep(const std::string& file) {
   return s;
 }
 
-int sweep_main(const std::vector<std::string>& args) {
+namespace {
+
+int sweep_root(const std::vector<std::string>& args, PointPool& pool) {
   std::string file, out;
-  int jobs = 1;
+  PoolOptions opt;
   bool quick = false, quiet = false, force = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-o" || a == "--output") {
       if (++i >= args.size()) return std::fprintf(stderr, "rotorlab: error: -o needs a directory\n%s", kSweepUsage), 2;
       out = args[i];
-    } else if (a == "-j" || a == "--jobs") {
-      char* end = nullptr;
-      const long j = ++i < args.size() ? std::strtol(args[i].c_str(), &end, 10) : 0;
-      if (i >= args.size() || *end != '\0' || j < 1 || j > 256)
-        return std::fprintf(stderr, "rotorlab: error: -j needs a number of parallel points in [1, 256]\n%s", kSweepUsage), 2;
-      jobs = static_cast<int>(j);
+    } else if (a == "-j" || a == "--jobs" || a == "--threads") {
+      const std::string err = parse_pool_option(args, i, opt);
+      if (!err.empty()) return std::fprintf(stderr, "rotorlab: error: %s\n%s", err.c_str(), kSweepUsage), 2;
     } else if (a == "--quick") {
       quick = true;
     } else if (a == "--quiet") {
@@ -225,8 +217,8 @@ int sweep_main(const std::vector<std::string>& args) {
     } else if (a == "--force") {
       force = true;
     } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "rotorlab: error: unknown option '%s'; valid: -o, -j, --quick, --force, --quiet\n%s", a.c_str(),
-                   kSweepUsage);
+      std::fprintf(stderr, "rotorlab: error: unknown option '%s'; valid: -o, -j, --threads, --quick, --force, --quiet\n%s",
+                   a.c_str(), kSweepUsage);
       return 2;
     } else if (file.empty()) {
       file = a;
@@ -247,68 +239,31 @@ int sweep_main(const std::vector<std::string>& args) {
     fs::create_directories(fs::path(out) / "points");
   }
   const auto points = s.points();
-  std::error_code ec;
-  // the points are `rotorlab run` processes: this executable, or $ROTORLAB_EXE (for tests that
-  // drive the command from another binary)
-  const char* exe_env = std::getenv("ROTORLAB_EXE");
-  const std::string exe = exe_env ? std::string(exe_env) : fs::read_symlink("/proc/self/exe", ec).string();
-  const int threads = std::max(1, omp_get_max_threads() / jobs);
-  // the environment of every point: this one with OMP_NUM_THREADS set for its share of the cores
-  std::vector<std::string> env_store;
-  for (char** e = environ; *e; ++e)
-    if (std::strncmp(*e, "OMP_NUM_THREADS=", 16) != 0) env_store.push_back(*e);
-  env_store.push_back("OMP_NUM_THREADS=" + std::to_string(threads));
-  std::vector<char*> envp;
-  for (auto& e : env_store) envp.push_back(e.data());
-  envp.push_back(nullptr);
-
   auto point_dir = [&](std::size_t i) {
     char b[16];
     std::snprintf(b, sizeof b, "%04zu", i);
-    return (fs::path(out) / "points" / b).string();
+    return (fs::absolute(out) / "points" / b).string();
   };
-  std::vector<int> exit_codes(points.size(), -1);
-  std::map<pid_t, std::size_t> running;
-  std::size_t next = 0;
-  auto reap = [&] {
-    int st = 0;
-    const pid_t pid = ::waitpid(-1, &st, 0);
-    if (pid <= 0) return;
-    const auto it = running.find(pid);
-    if (it == running.end()) return;
-    exit_codes[it->second] = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    if (!quiet)
-      std::fprintf(stderr, "[rotorlab] sweep: point %zu/%zu done (exit %d)\n", it->second + 1, points.size(),
-                   exit_codes[it->second]);
-    running.erase(it);
-  };
-  while (next < points.size() || !running.empty()) {
-    while (next < points.size() && static_cast<int>(running.size()) < jobs) {
-      std::vector<std::string> argv_s{exe, "run", s.case_file, "-o", point_dir(next), "--force", "--quiet"};
-      if (quick) argv_s.push_back("--quick");
-      for (const auto& x : s.sets) argv_s.push_back("--set"), argv_s.push_back(x);
-      for (const auto& x : points[next]) argv_s.push_back("--set"), argv_s.push_back(x);
-      std::vector<char*> argv;
-      for (auto& x : argv_s) argv.push_back(x.data());
-      argv.push_back(nullptr);
-      const std::string log = point_dir(next) + ".log";
-      posix_spawn_file_actions_t fa;
-      posix_spawn_file_actions_init(&fa);
-      posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      posix_spawn_file_actions_adddup2(&fa, 1, 2);
-      pid_t pid = 0;
-      const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), envp.data());
-      posix_spawn_file_actions_destroy(&fa);
-      if (rc != 0) {
-        std::fprintf(stderr, "rotorlab: error: cannot start point %zu: %s\n", next + 1, std::strerror(rc));
-        exit_codes[next] = 127;
-      } else {
-        running[pid] = next;
-      }
-      ++next;
-    }
-    if (!running.empty()) reap();
+  const std::string exe = point_executable();
+  std::vector<PointJob> jobs;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    PointJob job;
+    job.argv = {exe, "run", s.case_file, "-o", point_dir(i), "--force", "--quiet"};
+    if (quick) job.argv.push_back("--quick");
+    for (const auto& x : s.sets) job.argv.push_back("--set"), job.argv.push_back(x);
+    for (const auto& x : points[i]) job.argv.push_back("--set"), job.argv.push_back(x);
+    job.log = point_dir(i) + ".log";
+    job.summary = point_dir(i) + "/summary.json";
+    jobs.push_back(std::move(job));
   }
+  if (!quiet) std::fprintf(stderr, "[rotorlab] sweep: %zu points, %s\n", points.size(), pool.describe(opt).c_str());
+  const std::vector<PointResult> results = pool.run(jobs, opt, [&](std::size_t i, const PointResult& r) {
+    if (!quiet)
+      std::fprintf(stderr, "[rotorlab] sweep: point %zu/%zu done (exit %d%s%s)\n", i + 1, points.size(), r.exit_code,
+                   r.where.empty() ? "" : ", ", r.where.c_str());
+  });
+  std::vector<int> exit_codes;
+  for (const auto& r : results) exit_codes.push_back(r.exit_code);
 
   // the table: point, exit code, status, swept values, then every number of each summary.json
   std::vector<std::vector<std::pair<std::string, std::string>>> rows(points.size());
@@ -316,9 +271,8 @@ int sweep_main(const std::vector<std::string>& args) {
   std::vector<std::string> columns;
   std::map<std::string, bool> seen;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    std::ifstream in(point_dir(i) + "/summary.json");
-    if (!in) continue;
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (results[i].summary.empty()) continue;
+    const nlohmann::json j = nlohmann::json::parse(results[i].summary, nullptr, false);
     if (j.is_discarded()) continue;
     if (j.contains("status") && j["status"].is_string()) status[i] = j["status"].get<std::string>();
     flatten(j, "", rows[i]);
@@ -357,6 +311,13 @@ int sweep_main(const std::vector<std::string>& args) {
     }
   }
   return failed ? 1 : 0;
+}
+
+}  // namespace
+
+int sweep_main(const std::vector<std::string>& args) {
+  const std::unique_ptr<PointPool> pool = make_point_pool();
+  return run_on_pool(*pool, [&] { return sweep_root(args, *pool); });
 }
 
 }  // namespace rotorlab

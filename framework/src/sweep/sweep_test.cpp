@@ -2,6 +2,7 @@
 // its table and plot; the same table for -j 1 and -j 2; a failing point recorded, the others run.
 #include "app/cli.hpp"
 #include "sweep/sweep.hpp"
+#include "sweep/sweep_test_support.hpp"
 
 #include <rotorlab/error.hpp>
 
@@ -17,36 +18,16 @@
 
 namespace fs = std::filesystem;
 
+using sweep_test::column;
+using sweep_test::fresh;
+using sweep_test::read_csv;
+
 namespace {
 const std::string kSweep = std::string(ROTORLAB_SOURCE_DIR) + "/configs/sweeps/caradonna_tung_collective.yaml";
-
-std::vector<std::vector<std::string>> read_csv(const std::string& path) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> r;
-    std::istringstream is(line);
-    for (std::string f; std::getline(is, f, ',');) r.push_back(f);
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-std::size_t column(const std::vector<std::string>& head, const std::string& name) {
-  for (std::size_t i = 0; i < head.size(); ++i)
-    if (head[i] == name) return i;
-  ADD_FAILURE() << "no column " << name;
-  return 0;
-}
 
 // The points run as child processes of the rotorlab command, not of this test binary.
 const bool kExe = setenv("ROTORLAB_EXE", (std::string(ROTORLAB_BINARY_DIR) + "/bin/rotorlab").c_str(), 1) == 0;
 
-std::string fresh(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() / ("rotorlab_sweep_" + tag);
-  fs::remove_all(d);
-  return d.string();
-}
 }  // namespace
 
 TEST(Sweep, FactorialAndZipPointsInTableOrder) {
@@ -123,4 +104,22 @@ TEST(Sweep, MistakesInTheFileAreReportedAtTheirLine) {
     EXPECT_NE(w.find(":1:7: error: case: no such case file"), std::string::npos) << w;
     EXPECT_NE(w.find(":5:3: error: sweep.b: zip needs lists of one length: 3 values against 2"), std::string::npos) << w;
   }
+}
+
+// Bad -j / --threads values: exit 2, the option, its range and the value given; nothing run.
+TEST(Sweep, BadPoolOptionsNameTheOptionAndItsRange) {
+  const std::string d = fresh("badopt");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"-j", "0"}, "rotorlab: error: -j needs a number of points run at once in [1, 256], not '0'\n"},
+      {{"--threads", "two"}, "rotorlab: error: --threads needs a number of OpenMP threads per point in [1, 1024], not 'two'\n"},
+      {{"--jobs"}, "rotorlab: error: --jobs needs a number of points run at once in [1, 256]\n"}};
+  for (const auto& [opt, message] : cases) {
+    std::vector<std::string> args{"sweep", kSweep, "-o", d};
+    args.insert(args.end(), opt.begin(), opt.end());
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(rotorlab::cli_main(args), 2);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(err.rfind(message, 0), 0u) << err;
+  }
+  EXPECT_FALSE(fs::exists(d));
 }
