@@ -176,7 +176,7 @@ class MpiPool final : public PointPool {
       PoolOptions o;
       o.slots = static_cast<int>(in.num());
       o.threads = static_cast<int>(in.num());
-      work(o);
+      if (work(o, data)) return static_cast<int>(Reader{data}.num());
     }
   }
 
@@ -195,16 +195,17 @@ class MpiPool final : public PointPool {
   }
 
  private:
-  // A rank other than 0: asks for a job whenever a slot is free, sends each result.
-  void work(const PoolOptions& o) {
+  // A rank other than 0: asks for a job whenever a slot is free, sends each result. True when
+  // rank 0 finished the pool meanwhile (its kDone in `data`; rank 0 failed during the run).
+  bool work(const PoolOptions& o, std::string& data) {
     PointProcesses procs(point_threads(o, allocation_));
     bool more = true;
-    std::string data;
     while (more || procs.running() > 0) {
       while (more && procs.running() < static_cast<std::size_t>(o.slots)) {
         send(0, kRequest, "");
-        while (receive_from_root(data) != kJob) {
-        }
+        int tag = 0;
+        while ((tag = receive_from_root(data)) != kJob)
+          if (tag == kDone) return true;
         Reader in{data};
         const std::int64_t index = in.num();
         if (index < 0) {
@@ -221,6 +222,7 @@ class MpiPool final : public PointPool {
       for (auto& [i, r] : procs.reap(true))
         send(0, kResult, Writer().num(static_cast<std::int64_t>(i)).num(r.exit_code).str(r.summary).str(where_).b);
     }
+    return false;
   }
 
   int rank_ = 0, size_ = 1, allocation_ = 1;

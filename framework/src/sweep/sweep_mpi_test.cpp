@@ -219,12 +219,21 @@ TEST(SweepMpi, FailingPointsAreRecordedAndTheOthersComplete) {
                   "error: rotors.rotor.collective_deg: expected a number, got 'seventeen'\n"), 1u);
 }
 
-// Bad input under mpirun: exit 2 with the message once (rank 0), nothing run.
-TEST(SweepMpi, BadOptionExitsTwoWithOneMessage) {
+// Bad input under mpirun (an option, a sweep file): exit 2 with the message once (rank 0), nothing
+// run.
+TEST(SweepMpi, BadInputExitsTwoWithOneMessage) {
   const std::string d = fresh("badopt");
   std::string err;
   EXPECT_EQ(mpirun(kExe + " sweep " + kSweep + " -o " + d + " -j 0", &err, "badopt"), 2) << err;
   EXPECT_EQ(count(err, "rotorlab: error: -j needs a number of points run at once in [1, 256], not '0'\n"), 1u) << err;
+  EXPECT_FALSE(fs::exists(d));
+  // a mistake in the sweep file: its line, once
+  fs::create_directories(d + "_in");
+  std::ofstream(d + "_in/bad.yaml") << "case: " << kSrc << "/configs/validation/caradonna_tung_hover.yaml\n"
+                                    << "sweep: {rotors.rotor.collective_deg: [1, 2]}\ncombine: zipped\n";
+  EXPECT_EQ(mpirun(kExe + " sweep " + d + "_in/bad.yaml -o " + d, &err, "badfile"), 2) << err;
+  EXPECT_EQ(count(err, "bad.yaml:3:10: error: combine: expected factorial or zip\n"), 1u) << err;
+  EXPECT_EQ(count(err, "rotorlab: 1 error; nothing was run\n"), 1u) << err;
   EXPECT_FALSE(fs::exists(d));
 }
 
