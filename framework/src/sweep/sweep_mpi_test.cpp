@@ -238,14 +238,16 @@ TEST(SweepMpi, BadInputExitsTwoWithOneMessage) {
 }
 
 // The two-variant study of StudyCommand.RunsTwoVariantsAndWritesTheReport over two ranks: one
-// variant on each, the report with its tables and figures.
+// variant on each (the second with an unset before its set), the report with its tables and
+// figures.
 TEST(StudyMpi, TwoVariantsOnTwoRanksWriteTheReport) {
   const std::string dir = fresh("study");
   fs::create_directories(dir);
   const std::string c = kSrc + "/configs/abc/isolated_rotor.yaml";
   std::ofstream(dir + "/s.yaml") << "name: mini\nvariants:\n"
                                  << "  - {name: combined, case: " << c << "}\n"
-                                 << "  - {name: independent, case: " << c << ", set: [\"wake.coaxial=independent\"]}\n"
+                                 << "  - {name: independent, case: " << c
+                                 << ", unset: [wake.coaxial], set: [\"wake.coaxial=independent\"]}\n"
                                  << "differences: [[combined, independent]]\n";
   std::string err;
   ASSERT_EQ(mpirun(kExe + " study " + dir + "/s.yaml -o " + dir + "/out --quick", &err, "study"), 0) << err;
@@ -259,4 +261,8 @@ TEST(StudyMpi, TwoVariantsOnTwoRanksWriteTheReport) {
   const std::string man = slurp(dir + "/out/study.json");
   EXPECT_EQ(count(man, "\"exit_code\": 0"), 2u) << man;
   EXPECT_GT(fs::file_size(dir + "/out/independent.log"), 0u);
+  EXPECT_NE(slurp(dir + "/out/independent/summary.json")
+                .find("\"command\": \"rotorlab run " + c + " -o " + dir +
+                      "/out/independent --force --unset wake.coaxial --set wake.coaxial=independent --quick\""),
+            std::string::npos);
 }
