@@ -123,3 +123,25 @@ TEST(Sweep, BadPoolOptionsNameTheOptionAndItsRange) {
   }
   EXPECT_FALSE(fs::exists(d));
 }
+
+// A point whose executable cannot be started: exit code 127, status none, and the message.
+TEST(Sweep, APointThatCannotStartIsRecordedWithExitCode127) {
+  const std::string d = fresh("nostart");
+  const fs::path file = fs::temp_directory_path() / "rotorlab_sweep_nostart.yaml";
+  std::ofstream(file) << "case: " << ROTORLAB_SOURCE_DIR << "/configs/validation/caradonna_tung_hover.yaml\n"
+                      << "sweep: {rotors.rotor.collective_deg: [4, 8]}\n";
+  const std::string exe = getenv("ROTORLAB_EXE");
+  setenv("ROTORLAB_EXE", "/nonexistent/rotorlab", 1);
+  testing::internal::CaptureStderr();
+  const int rc = rotorlab::cli_main({"sweep", file.string(), "-o", d, "--quiet"});
+  const std::string err = testing::internal::GetCapturedStderr();
+  setenv("ROTORLAB_EXE", exe.c_str(), 1);
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(err.find("rotorlab: error: cannot start /nonexistent/rotorlab: No such file or directory\n"), std::string::npos) << err;
+  const auto t = read_csv(d + "/sweep.csv");
+  ASSERT_EQ(t.size(), 3u);
+  for (std::size_t i = 1; i < 3; ++i) {
+    EXPECT_EQ(t[i][1], "127");
+    EXPECT_EQ(t[i][2], "none");
+  }
+}
