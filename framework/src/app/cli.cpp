@@ -93,25 +93,6 @@ void print_config_error(const ConfigError& e) {
 }
 
 // Parses run/check options. Returns "" or an error message.
-// Parses `args[from...]` with a CLI11 app whose options the caller declared. Returns "" or the
-// message for usage_error: an unknown option names itself and `valid`, a missing value its option.
-std::string parse_cli(CLI::App& app, const std::vector<std::string>& args, std::size_t from, const std::string& valid) {
-  std::vector<std::string> rest(args.rbegin(), args.rend() - static_cast<std::ptrdiff_t>(std::min(from, args.size())));
-  try {
-    app.parse(rest);  // CLI11 takes the arguments in reverse order
-  } catch (const CLI::ExtrasError&) {
-    for (const auto& x : app.remaining())
-      if (!x.empty() && x[0] == '-') return "unknown option '" + x + "'; valid options: " + valid;
-    return "unexpected argument '" + app.remaining().front() + "'";
-  } catch (const CLI::ArgumentMismatch& e) {  // "--set: 1 required TEXT missing"
-    const std::string m = e.what();
-    return m.substr(0, m.find(':')) + " needs a value";
-  } catch (const CLI::ParseError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 // run/check/bench case options (CLI11). Returns "" or an error message.
 std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, CaseArgs& c, bool need_out) {
   CLI::App app;
@@ -138,6 +119,23 @@ std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, Ca
 }
 
 }  // namespace
+
+std::string parse_cli(CLI::App& app, const std::vector<std::string>& args, std::size_t from, const std::string& valid) {
+  std::vector<std::string> rest(args.rbegin(), args.rend() - static_cast<std::ptrdiff_t>(std::min(from, args.size())));
+  try {
+    app.parse(rest);  // CLI11 takes the arguments in reverse order
+  } catch (const CLI::ExtrasError&) {
+    for (const auto& x : app.remaining())
+      if (!x.empty() && x[0] == '-') return "unknown option '" + x + "'; valid options: " + valid;
+    return "unexpected argument '" + app.remaining().front() + "'";
+  } catch (const CLI::ArgumentMismatch& e) {  // "--set: 1 required TEXT missing"
+    const std::string m = e.what();
+    return m.substr(0, m.find(':')) + " needs a value";
+  } catch (const CLI::ParseError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 // The composed case as config.yaml can run it again from the output directory: every relative
 // scalar that names a regular file beside the file it came from (airfoil, mesh_file, plugins

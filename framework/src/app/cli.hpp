@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+namespace CLI { class App; }
+
 namespace rotorlab {
 
 class PluginHost;
@@ -28,6 +30,12 @@ ROTORLAB_API const std::vector<std::string>& run_output_entries();
 /// entries of run_output_entries() are removed from it, other files stay). Otherwise the message
 /// for the user, naming the first entries found.
 ROTORLAB_API std::string claim_output_dir(const std::string& dir, bool force);
+
+/// Parses args[from...] with a CLI11 app whose options the caller declared (CLI11, Debian
+/// libcli11-dev). Returns "" or the message for the user: an unknown option names itself and
+/// `valid`, an option without its value says so, a stray argument is unexpected.
+ROTORLAB_API std::string parse_cli(CLI::App& app, const std::vector<std::string>& args, std::size_t from,
+                                   const std::string& valid);
 
 /// The composed document of a case: its `extends` chain and `remove` lists, then its `quick:`
 /// overrides when quick, then --unset and --set. Throws ConfigError. Loads no library and validates

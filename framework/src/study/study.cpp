@@ -1,11 +1,14 @@
 #include "study/study.hpp"
 
+#include "app/cli.hpp"
 #include "config/diagnostics.hpp"
 #include "config/text_file.hpp"
 #include "config/yaml_loader.hpp"
 #include "output/json_writer.hpp"
 #include "output/output_writer.hpp"
 #include "sweep/point_pool.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -234,41 +237,25 @@ int study_root(const std::vector<std::string>& args, PointPool& pool) {
   std::string file, out, only;
   PoolOptions opt;
   bool quick = false, quiet = false, report_only = false, force = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "-o" || a == "--output") {
-      if (++i >= args.size()) return std::fprintf(stderr, "rotorlab: error: -o needs a directory\n%s", kStudyUsage), 2;
-      out = args[i];
-    } else if (a == "--only") {
-      if (++i >= args.size()) return std::fprintf(stderr, "rotorlab: error: --only needs a variant\n%s", kStudyUsage), 2;
-      only = args[i];
-    } else if (a == "-j" || a == "--jobs" || a == "--threads") {
-      const std::string err = parse_pool_option(args, i, opt);
-      if (!err.empty()) return std::fprintf(stderr, "rotorlab: error: %s\n%s", err.c_str(), kStudyUsage), 2;
-    } else if (a == "--quick") {
-      quick = true;
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (a == "--report-only") {
-      report_only = true;
-    } else if (a == "--force") {
-      force = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "rotorlab: error: unknown option '%s'; valid: -o, -j, --threads, --quick, --quiet, --force, --only, "
-                   "--report-only\n%s",
-                   a.c_str(), kStudyUsage);
-      return 2;
-    } else if (file.empty()) {
-      file = a;
-    } else {
-      std::fprintf(stderr, "rotorlab: error: unexpected argument '%s'\n%s", a.c_str(), kStudyUsage);
-      return 2;
-    }
-  }
-  if (file.empty() || out.empty()) {
-    std::fprintf(stderr, "rotorlab: error: %s\n%s", file.empty() ? "missing STUDY file" : "missing -o DIR", kStudyUsage);
-    return 2;
-  }
+  CLI::App app;
+  app.set_help_flag();
+  std::vector<std::string> positional;
+  PoolArgs pa;
+  app.add_option("STUDY", positional);
+  app.add_option("-o,--output", out)->expected(1);
+  app.add_option("--only", only)->expected(1);
+  add_pool_options(app, pa);
+  app.add_flag("--quick", quick);
+  app.add_flag("--quiet", quiet);
+  app.add_flag("--report-only", report_only);
+  app.add_flag("--force", force);
+  std::string err = parse_cli(app, args, 0, "-o, -j, --threads, --quick, --quiet, --force, --only, --report-only");
+  if (err.empty()) err = apply_pool_args(pa, opt);
+  if (err.empty() && positional.size() > 1) err = "unexpected argument '" + positional[1] + "'";
+  if (err.empty() && positional.empty()) err = "missing STUDY file";
+  if (err.empty() && out.empty()) err = "missing -o DIR";
+  if (!err.empty()) return std::fprintf(stderr, "rotorlab: error: %s\n%s", err.c_str(), kStudyUsage), 2;
+  file = positional[0];
   Study s = read_study(file);  // ConfigError → exit 2 in cli_main
   if (!only.empty() && std::none_of(s.variants.begin(), s.variants.end(), [&](const Variant& v) { return v.name == only; })) {
     std::vector<std::string> n;

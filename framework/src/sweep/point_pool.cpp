@@ -1,5 +1,7 @@
 #include "sweep/point_pool.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <rotorlab/error.hpp>
 
 #include <dlfcn.h>
@@ -80,16 +82,23 @@ int point_threads(const PoolOptions& o, int allocation) {
   return o.threads > 0 ? o.threads : std::max(1, allocation / std::max(1, o.slots));
 }
 
-std::string parse_pool_option(const std::vector<std::string>& args, std::size_t& i, PoolOptions& o) {
-  const std::string& a = args[i];
-  const bool jobs = a == "-j" || a == "--jobs";
-  const long hi = jobs ? 256 : 1024;
-  char* end = nullptr;
-  const long v = ++i < args.size() ? std::strtol(args[i].c_str(), &end, 10) : 0;
-  if (i >= args.size() || *end != '\0' || v < 1 || v > hi)
-    return a + (jobs ? " needs a number of points run at once" : " needs a number of OpenMP threads per point") + " in [1, " +
-           std::to_string(hi) + "]" + (i < args.size() ? ", not '" + args[i] + "'" : "");
-  (jobs ? o.slots : o.threads) = static_cast<int>(v);
+void add_pool_options(CLI::App& app, PoolArgs& a) {
+  app.add_option("-j,--jobs", a.jobs)->expected(1);
+  app.add_option("--threads", a.threads)->expected(1);
+}
+
+std::string apply_pool_args(const PoolArgs& a, PoolOptions& o) {
+  for (const bool jobs : {true, false}) {
+    const std::string& text = jobs ? a.jobs : a.threads;
+    if (text.empty()) continue;
+    const long hi = jobs ? 256 : 1024;
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (*end != '\0' || v < 1 || v > hi)
+      return std::string(jobs ? "-j needs a number of points run at once" : "--threads needs a number of OpenMP threads per point") +
+             " in [1, " + std::to_string(hi) + "], not '" + text + "'";
+    (jobs ? o.slots : o.threads) = static_cast<int>(v);
+  }
   return "";
 }
 

@@ -24,6 +24,8 @@
 #include <utility>
 #include <vector>
 
+namespace CLI { class App; }
+
 namespace rotorlab {
 
 struct PointJob {
@@ -51,9 +53,14 @@ ROTORLAB_API int cpu_allocation(int ranks_on_node);
 /// The OpenMP threads of one job: `o.threads` when given, else allocation / slots (at least 1).
 ROTORLAB_API int point_threads(const PoolOptions& o, int allocation);
 
-/// Reads `-j N` / `--jobs N` (slots, 1 to 256) or `--threads N` (1 to 1024) at args[i], moving i
-/// to its value. Returns "" or the error message naming the option and its valid values.
-ROTORLAB_API std::string parse_pool_option(const std::vector<std::string>& args, std::size_t& i, PoolOptions& o);
+/// The text of `-j N` (slots, 1 to 256) and `--threads N` (1 to 1024) as given on the command
+/// line ("" when absent), declared on a CLI11 app by add_pool_options.
+struct PoolArgs {
+  std::string jobs, threads;
+};
+ROTORLAB_API void add_pool_options(CLI::App& app, PoolArgs& a);
+/// Checks PoolArgs into `o`. Returns "" or the message naming the option and its valid values.
+ROTORLAB_API std::string apply_pool_args(const PoolArgs& a, PoolOptions& o);
 
 /// The executable of the jobs: $ROTORLAB_EXE (tests that drive the command from another binary
 /// or through a wrapper), else this process's executable.

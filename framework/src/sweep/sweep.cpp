@@ -1,11 +1,13 @@
 #include "sweep/sweep.hpp"
 
+#include "app/cli.hpp"
 #include "config/diagnostics.hpp"
 #include "config/yaml_loader.hpp"
 #include "output/output_writer.hpp"
 #include "study/study.hpp"
 #include "sweep/point_pool.hpp"
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -202,35 +204,23 @@ int sweep_root(const std::vector<std::string>& args, PointPool& pool) {
   std::string file, out;
   PoolOptions opt;
   bool quick = false, quiet = false, force = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "-o" || a == "--output") {
-      if (++i >= args.size()) return std::fprintf(stderr, "rotorlab: error: -o needs a directory\n%s", kSweepUsage), 2;
-      out = args[i];
-    } else if (a == "-j" || a == "--jobs" || a == "--threads") {
-      const std::string err = parse_pool_option(args, i, opt);
-      if (!err.empty()) return std::fprintf(stderr, "rotorlab: error: %s\n%s", err.c_str(), kSweepUsage), 2;
-    } else if (a == "--quick") {
-      quick = true;
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (a == "--force") {
-      force = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "rotorlab: error: unknown option '%s'; valid: -o, -j, --threads, --quick, --force, --quiet\n%s",
-                   a.c_str(), kSweepUsage);
-      return 2;
-    } else if (file.empty()) {
-      file = a;
-    } else {
-      std::fprintf(stderr, "rotorlab: error: unexpected argument '%s'\n%s", a.c_str(), kSweepUsage);
-      return 2;
-    }
-  }
-  if (file.empty() || out.empty()) {
-    std::fprintf(stderr, "rotorlab: error: %s\n%s", file.empty() ? "missing SWEEP file" : "missing -o DIR", kSweepUsage);
-    return 2;
-  }
+  CLI::App app;
+  app.set_help_flag();
+  std::vector<std::string> positional;
+  PoolArgs pa;
+  app.add_option("SWEEP", positional);
+  app.add_option("-o,--output", out)->expected(1);
+  add_pool_options(app, pa);
+  app.add_flag("--quick", quick);
+  app.add_flag("--quiet", quiet);
+  app.add_flag("--force", force);
+  std::string err = parse_cli(app, args, 0, "-o, -j, --threads, --quick, --force, --quiet");
+  if (err.empty()) err = apply_pool_args(pa, opt);
+  if (err.empty() && positional.size() > 1) err = "unexpected argument '" + positional[1] + "'";
+  if (err.empty() && positional.empty()) err = "missing SWEEP file";
+  if (err.empty() && out.empty()) err = "missing -o DIR";
+  if (!err.empty()) return std::fprintf(stderr, "rotorlab: error: %s\n%s", err.c_str(), kSweepUsage), 2;
+  file = positional[0];
   const Sweep s = read_sweep(file);  // ConfigError: exit 2 in cli_main
   if (!force && refuse_non_empty_output(out, "sweep")) return 2;
   {

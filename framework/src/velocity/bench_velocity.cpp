@@ -45,7 +45,7 @@ BenchArgs parse(const std::vector<std::string>& args) {
   app.set_help_flag();
   app.add_flag("--json", b.json);
   app.add_option("--n", n)->check(CLI::Range(1.0, 5e7));
-  app.add_option("--distribution", b.distribution)->check(CLI::IsMember({"uniform", "wake"}));
+  app.add_option("--distribution", b.distribution);
   app.add_option("--tolerance", b.options.tolerance)->check(CLI::Range(1e-12, 0.5));
   app.add_option("--order", b.options.order)->check(CLI::Range(2, 12));
   app.add_option("--theta", b.options.theta)->check(CLI::Range(0.05, 0.95));
@@ -63,6 +63,9 @@ BenchArgs parse(const std::vector<std::string>& args) {
   } catch (const CLI::ParseError& e) {
     throw std::invalid_argument(std::string("bench velocity: ") + e.what());
   }
+  if (b.distribution != "uniform" && b.distribution != "wake")
+    throw std::invalid_argument("bench velocity: --distribution '" + b.distribution +
+                                "' is not valid; valid choices: uniform, wake");
   b.n = std::lround(n);
   b.sample = std::lround(sample);
   b.seed = static_cast<unsigned long long>(seed);
