@@ -142,7 +142,7 @@ TEST(Fitted, AnEntryWhoseBlockWasReplacedOnTheCommandLineIsDropped) {
 // Every command answers --help with its usage on stdout and exit code 0 (they had treated it as an
 // unknown option or a file name).
 TEST(CommandLine, EveryCommandAnswersHelp) {
-  for (const std::string cmd : {"run", "check", "study", "plugins", "describe", "bench"}) {
+  for (const std::string cmd : {"run", "check", "study", "sweep", "plugins", "describe", "bench"}) {
     testing::internal::CaptureStdout();
     const int rc = rotorlab::cli_main({cmd, "--help"});
     const std::string out = testing::internal::GetCapturedStdout();
