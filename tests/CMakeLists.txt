@@ -158,3 +158,11 @@ if(TARGET wake_prescribed AND TARGET wake_vtm AND TARGET body_vortex_panels AND 
     $<TARGET_FILE:rotorlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/vtk_out)
   set_tests_properties(vtk_output_series PROPERTIES LABELS integration TIMEOUT 300)
 endif()
+
+# SIGINT during a sweep: no further point starts, the points never started are recorded as ended
+# by the signal, the table is written, exit 1.
+add_test(NAME cli_sigint_stops_the_sweep COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.sh 1
+  "rotorlab: error: interrupted by signal 2: "
+  /bin/bash -c "\"$0\" \"$@\" & pid=$! && sleep 2 && kill -INT $pid && wait $pid"
+  $<TARGET_FILE:rotorlab> sweep tests/fixtures/cli/slow_sweep.yaml -o ${ROTORLAB_CLI_OUT}/sigint_sweep --quiet --force -j 1)
+set_tests_properties(cli_sigint_stops_the_sweep PROPERTIES LABELS unit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -560,6 +560,7 @@ static_assert(std::atomic<int>::is_always_lock_free, "the stop flag is set from 
 }  // namespace
 
 void request_stop(int signal) noexcept { g_stop_signal.store(signal, std::memory_order_relaxed); }
+int stop_signal() noexcept { return g_stop_signal.load(std::memory_order_relaxed); }
 
 RunResult Simulation::run() {
   Impl& s = *impl_;

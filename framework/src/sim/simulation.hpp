@@ -94,6 +94,8 @@ ROTORLAB_API void assess_result(const CaseConfig& cfg, const std::vector<RotorSe
 /// calls it from its SIGINT and SIGTERM handlers). The run then fails with "interrupted by signal
 /// N", keeping the files written so far, and its summary says "failed".
 ROTORLAB_API void request_stop(int signal) noexcept;
+/// The signal passed to request_stop, 0 when none was.
+ROTORLAB_API int stop_signal() noexcept;
 
 class ROTORLAB_API Simulation {
  public:

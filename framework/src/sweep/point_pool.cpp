@@ -1,5 +1,7 @@
 #include "sweep/point_pool.hpp"
 
+#include "sim/simulation.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <rotorlab/error.hpp>
@@ -49,13 +51,21 @@ class LocalPool final : public PointPool {
     std::vector<PointResult> results(jobs.size());
     PointProcesses procs(point_threads(o, cpu_allocation(1)));
     std::size_t next = 0, done = 0;
-    while (done < jobs.size()) {
-      while (next < jobs.size() && procs.running() < static_cast<std::size_t>(o.slots)) procs.start(next, jobs[next]), ++next;
+    // After SIGINT/SIGTERM (request_stop) no job starts; the running ones stop by the same
+    // signal, and the jobs never started count as ended by it.
+    while (done < next || (next < jobs.size() && !stop_signal())) {
+      while (next < jobs.size() && !stop_signal() && procs.running() < static_cast<std::size_t>(o.slots))
+        procs.start(next, jobs[next]), ++next;
       for (auto& [i, r] : procs.reap(true)) {
         results[i] = std::move(r);
         ++done;
         if (progress) progress(i, results[i]);
       }
+    }
+    if (const int sig = stop_signal(); sig && next < jobs.size()) {
+      std::fprintf(stderr, "rotorlab: error: interrupted by signal %d: %zu of %zu points not started\n", sig,
+                   jobs.size() - next, jobs.size());
+      for (std::size_t i = next; i < jobs.size(); ++i) results[i].exit_code = 128 + sig;
     }
     return results;
   }
