@@ -69,14 +69,22 @@ void UniformInflow::advance(const Step&, const Scene& scene, const VortexElement
     // λ ← λ + ω(g(C_T(κλ)) − λ) has the multiplier 1 − ω(1 + κ g' σa/4), below −1 with ω = 0.5 at
     // low thrust in hover (λ < 0.015 for Caradonna–Tung, where the run then settled on a period-2
     // cycle with C_T 3.5 times the closed form at 1°). ω is capped at the Newton step
-    // 1/(1 + κ g' σa/4); the fixed point is unchanged.
+    // 1/(1 + κ g' σa/4). Near C_T = 0 in hover g' = 1/(4λ) is unbounded and no fixed ω holds (at
+    // 0.245° the run settled on C_T +3.3e-4 / −2.2e-4 on alternate steps), so the step is also
+    // Aitken's (Irons & Tuck 1969): ω_k = −ω_{k−1} r_{k−1}/(r_k − r_{k−1}) from the residuals
+    // r = target − λ of two steps, within (0, cap]. The fixed point is unchanged.
     double omega = relaxation_;
     const double sl = std::sqrt(mu * mu + (lc + std::abs(target)) * (lc + std::abs(target)));
+    const double r = target - d.lambda_i;
     if (newton_cap_ && sl > 1e-12) {
       const double gprime = 1.0 / (2.0 * sl + std::abs(ct) * (lc + std::abs(target)) / (sl * sl));
       omega = std::min(omega, 1.0 / (1.0 + kappa_ * gprime * group_sigma[static_cast<std::size_t>(d.group)] * 5.73 / 4.0));
+      if (d.omega > 0 && r * d.residual < 0)  // the residual changed sign: overshoot
+        omega = std::min(omega, std::max(-d.omega * d.residual / (r - d.residual), 1e-3));
     }
-    d.lambda_i += omega * (target - d.lambda_i);
+    d.residual = r;
+    d.omega = omega;
+    d.lambda_i += omega * r;
   }
 }
 

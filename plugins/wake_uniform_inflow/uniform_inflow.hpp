@@ -45,6 +45,8 @@ class UniformInflow final : public rotorlab::WakeModel {
     double radius = 1, tip_speed = 1;
     int group = 0;
     double lambda_i = 0;
+    double residual = 0;  ///< target − λ of the previous step
+    double omega = 0;     ///< relaxation of the previous step (0: none yet)
   };
   std::vector<Disk> disks_;
   bool combined_ = true;

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -63,6 +64,32 @@ TEST(BladeElement, LowThrustUniformInflowConvergesToTheClosedForm) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const double lambda = (-k / 2.0 + std::sqrt(k * k / 4.0 + 8.0 * k * theta / 3.0)) / 4.0;  // 2λ² = k(θ/3 − λ/2)
   EXPECT_NEAR(summary_value(r.dir, "rotor", "CT") / (2.0 * lambda * lambda), 1.0, 0.01);
+}
+
+// The same closed form at 0.25° with κ = 1.15 (2λ² = k(θ/3 − κλ/2)), λ ≈ 0.0025: near C_T = 0 the
+// momentum slope 1/(4λ) is unbounded, and with the Newton cap alone the run had settled on C_T
+// +3.3e-4 / −2.2e-4 on alternate steps (mean 5.6e-5, 4.4 times the closed form) with status "ok";
+// the Aitken step converges. Last two steps equal to 1e-9, mean within 1 %.
+TEST(BladeElement, NearZeroThrustUniformInflowConvergesWithAnInducedPowerFactor) {
+  const double theta = 0.25 * M_PI / 180.0, a = 2 * M_PI, sigma = 2 * 0.1905 / (M_PI * 1.143), k = sigma * a / 2.0,
+               kappa = 1.15;
+  const RunOutput r = run_case(kCT, {"rotors.rotor.collective_deg=0.25", "blade.lift_model=linear", "blade.tip_loss=none",
+                                     "blade.cd0=0", "blade.stations=200", "rotors.rotor.root_cutout=0",
+                                     "wake.induced_power_factor=1.15", "time.revolutions=20"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double lambda = (-k * kappa / 2.0 + std::sqrt(k * k * kappa * kappa / 4.0 + 8.0 * k * theta / 3.0)) / 4.0;
+  EXPECT_NEAR(summary_value(r.dir, "rotor", "CT") / (2.0 * lambda * lambda), 1.0, 0.01);
+  std::ifstream f(r.dir + "/loads.csv");
+  std::vector<double> ct;
+  for (std::string line; std::getline(f, line);)
+    if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0]))) {
+      std::stringstream ss(line);
+      std::string cell;
+      for (int c = 0; c < 4 && std::getline(ss, cell, ','); ++c) {}
+      ct.push_back(std::stod(cell));
+    }
+  ASSERT_GE(ct.size(), 2u);
+  EXPECT_NEAR(ct[ct.size() - 1], ct[ct.size() - 2], 1e-9 * std::abs(ct.back()) + 1e-15);
 }
 
 // Issue 2 acceptance: the coaxial hover example trims to its thrust and is torque-balanced:
