@@ -1,5 +1,6 @@
 #include "config/presets.hpp"
 
+#include "config/diagnostics.hpp"
 #include "config/text_file.hpp"
 #include "config/yaml_loader.hpp"
 
@@ -10,13 +11,11 @@ namespace fs = std::filesystem;
 
 namespace rotorlab {
 
-std::string presets_dir() {
-#ifdef ROTORLAB_PRESETS_DIR
-  return shipped_dir("ROTORLAB_PRESETS_DIR", ROTORLAB_PRESETS_DIR, "configs/presets");
-#else
-  return shipped_dir("ROTORLAB_PRESETS_DIR", nullptr, "configs/presets");
+#ifndef ROTORLAB_PRESETS_DIR
+#define ROTORLAB_PRESETS_DIR nullptr  // no source tree: only the installed presets
 #endif
-}
+
+std::string presets_dir() { return shipped_dir("ROTORLAB_PRESETS_DIR", ROTORLAB_PRESETS_DIR, "configs/presets"); }
 
 std::vector<std::string> reset_model_block(ConfigNode& node, const SourceLocation& loc) {
   std::vector<std::string> dropped;
@@ -50,8 +49,6 @@ void drop_fitted_entries(ConfigNode& root, const std::string& path, const std::s
 
 namespace {
 
-std::string join(const std::vector<std::string>& v);
-
 // Per-rotor `rotors.<name>.blade` blocks without a type of their own add keys to the top-level
 // blade block: after a switch of its type they belong to the old model.
 void reset_inherited_blades(ConfigNode& root, const SourceLocation& loc, std::vector<std::string>& notes) {
@@ -60,20 +57,12 @@ void reset_inherited_blades(ConfigNode& root, const SourceLocation& loc, std::ve
   for (auto& r : rotors->map) {
     ConfigNode* b = r.value.is_map() ? r.value.find("blade") : nullptr;
     if (!b || !b->is_map() || b->find("type") || b->map.empty()) continue;
-    std::vector<std::string> dropped;
-    for (const auto& e : b->map) dropped.push_back(e.key);
-    b->map.clear();
-    b->loc = loc;
-    notes.push_back("dropped rotors." + r.key + ".blade.{" + join(dropped) + "}: keys of the blade model switched away from");
+    const std::vector<std::string> dropped = reset_model_block(*b, loc);  // it has no type to keep
+    notes.push_back("dropped rotors." + r.key + ".blade.{" + join_list(dropped) + "}: keys of the blade model switched away from");
     drop_fitted_entries(root, "rotors." + r.key + ".blade", "its blade model was switched", notes);
   }
 }
 
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
 
 std::string type_of(const ConfigNode& root, const std::string& block) {
   const ConfigNode* b = root.find(block);
@@ -137,7 +126,7 @@ void apply_model_preset(ConfigNode& root, const std::string& block, const std::v
         const std::string old = type_of(root, e.key);
         const std::vector<std::string> dropped = reset_model_block(*target, pt->loc);
         notes.push_back("preset " + source + " switches " + e.key + ".type " + old + " -> " + pt->scalar +
-                        (dropped.empty() ? std::string() : "; dropped " + e.key + "." + "{" + join(dropped) + "}"));
+                        (dropped.empty() ? std::string() : "; dropped " + e.key + "." + "{" + join_list(dropped) + "}"));
         drop_fitted_entries(root, e.key, "its block was switched to another type by a preset", notes);
         if (e.key == "blade") reset_inherited_blades(root, pt->loc, notes);
       }
@@ -151,7 +140,7 @@ void apply_model_preset(ConfigNode& root, const std::string& block, const std::v
       merge_into(*target, patch);
     else
       root.set(e.key, patch, e.key_loc);
-    if (!set.empty()) notes.push_back("preset " + source + " sets " + join(set));
+    if (!set.empty()) notes.push_back("preset " + source + " sets " + join_list(set));
   }
   if (const ConfigNode* pf = p->find("fitted"); pf && pf->is_map() && !pf->map.empty()) {
     ConfigNode* f = root.find("fitted");

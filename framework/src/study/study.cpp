@@ -223,13 +223,11 @@ bool refuse_non_empty_output(const std::string& out, const std::string& what) {
   return true;
 }
 
-std::string tools_dir() {
-#ifdef ROTORLAB_TOOLS_DIR
-  return shipped_dir("ROTORLAB_TOOLS_DIR", ROTORLAB_TOOLS_DIR, "tools");
-#else
-  return shipped_dir("ROTORLAB_TOOLS_DIR", nullptr, "tools");
+#ifndef ROTORLAB_TOOLS_DIR
+#define ROTORLAB_TOOLS_DIR nullptr  // no source tree: only the installed tools
 #endif
-}
+
+std::string tools_dir() { return shipped_dir("ROTORLAB_TOOLS_DIR", ROTORLAB_TOOLS_DIR, "tools"); }
 
 namespace {
 
