@@ -1,1 +1,2 @@
 rotorlab_add_plugin(blade_element blade_element.cpp register.cpp)
+rotorlab_add_test(blade_element_test SOURCES blade_element_test.cpp blade_element.cpp)

@@ -75,7 +75,7 @@ void BladeElement::set_kinematics(const SubStep&, const RotorState& state) {
   }
 }
 
-void BladeElement::solve(const SubStep&, PointsIn onset, BladeSolution& out) {
+void BladeElement::solve(const SubStep&, PointsIn onset, PointsIn wake, BladeSolution& out) {
   const int nb = rotor_.blades, ns = stations_;
   out.resize(nb, ns);
   out.r = r_;
@@ -96,8 +96,10 @@ void BladeElement::solve(const SubStep&, PointsIn onset, BladeSolution& out) {
       if (tip_loss_ == TipLoss::Factor && r > tip_factor_ * R) F = 0.0;
       if (tip_loss_ == TipLoss::Prandtl) {
         // Glauert's reading of Prandtl's function: momentum theory gives the azimuthal mean of
-        // the induced velocity, the blade sees it divided by F. Fixed point in (φ, F).
-        const Vec3 induced_axial = (onset.col(k) - flight_.freestream).dot(e3) * e3;
+        // the rotor's own induced velocity, the blade sees it divided by F. Fixed point in (φ, F).
+        // Only the wake model's share of the onset is that momentum inflow: what the bodies and
+        // the other rotors' blades induce reaches the blade unchanged.
+        const Vec3 induced_axial = wake.col(k).dot(e3) * e3;
         const Vec3 W0 = W;
         for (int it = 0; it < 20; ++it) {
           const double ut0 = -W.dot(that), up0 = -W.dot(e3);

@@ -13,8 +13,9 @@
 // C_l, C_d come from the rotor's airfoil table (Prandtl–Glauert for single-Mach tables) or, for
 // verification, from a linear model C_l = a α, C_d = C_d0. Tip loss: `prandtl` uses Prandtl's
 // function F = (2/π) acos(exp(−Nb(1 − r/R)/(2 (r/R) φ))) (Leishman §3.3.8) in Glauert's reading:
-// the induced velocity given by momentum theory (the onset minus the freestream, along e3) is the
-// azimuthal mean, and the blade itself sees it divided by F (Glauert 1935, Durand's Aerodynamic
+// the rotor's own induced velocity given by momentum theory (the wake model's share of the onset,
+// along e3; not what bodies or other blades induce) is the azimuthal mean, and the blade itself
+// sees it divided by F (Glauert 1935, Durand's Aerodynamic
 // Theory IV, div. L §VII); (φ, F) are solved by fixed-point iteration. This is what blade-element
 // momentum theory with tip loss does, without changing the wake model. As F → 0 near the tip the
 // corrected inflow angle is capped at θ − α_L0 (zero lift), the limit of annulus momentum theory. `factor` sets C_l = 0
@@ -33,7 +34,8 @@ class BladeElement final : public rotorlab::LiftingSurface {
   void initialize(const rotorlab::RotorSetup& rotor, const rotorlab::FlightCondition& flight) override;
   void set_kinematics(const rotorlab::SubStep& s, const rotorlab::RotorState& state) override;
   const rotorlab::Points& control_points() const override { return points_; }
-  void solve(const rotorlab::SubStep& s, rotorlab::PointsIn onset, rotorlab::BladeSolution& out) override;
+  void solve(const rotorlab::SubStep& s, rotorlab::PointsIn onset, rotorlab::PointsIn wake,
+             rotorlab::BladeSolution& out) override;
 
  private:
   enum class TipLoss { None, Factor, Prandtl };

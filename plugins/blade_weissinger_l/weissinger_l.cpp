@@ -160,7 +160,7 @@ void WeissingerL::set_kinematics(const SubStep& s, const RotorState& state) {
   if (new_step) last_time_ = s.time;
 }
 
-void WeissingerL::solve(const SubStep& s, PointsIn onset, BladeSolution& out) {
+void WeissingerL::solve(const SubStep& s, PointsIn onset, PointsIn, BladeSolution& out) {
   if (!lattice_) throw Error("weissinger_l: solve() before set_kinematics()");
   const wl::SurfacePose& pose = lattice_->pose();
   const AirfoilTable* table = rotor_.airfoil.get();

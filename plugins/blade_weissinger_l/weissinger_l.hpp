@@ -51,7 +51,8 @@ class WeissingerL final : public rotorlab::LiftingSurface {
   const rotorlab::Points& control_points() const override {
     return lattice_ ? lattice_->pose().colloc : no_points_;
   }
-  void solve(const rotorlab::SubStep& s, rotorlab::PointsIn onset, rotorlab::BladeSolution& out) override;
+  void solve(const rotorlab::SubStep& s, rotorlab::PointsIn onset, rotorlab::PointsIn wake,
+             rotorlab::BladeSolution& out) override;
   rotorlab::NearWake near_wake() const override { return {near_wake_, closure_ == rotorlab::wl::Closure::Closed}; }
   void release(rotorlab::VortexElements& out) override {
     if (lattice_) lattice_->release(out);

@@ -3,6 +3,7 @@
 #include "weissinger_l.hpp"
 
 #include <rotorlab/conventions.hpp>
+#include <rotorlab/testing/null_services.hpp>
 
 #include <gtest/gtest.h>
 #include <cmath>
@@ -16,14 +17,7 @@ using namespace rotorlab;
 
 namespace {
 
-class QuietServices : public Services {
- public:
-  void log(LogLevel, const std::string&) const override {}
-  std::string output_dir() const override { return ""; }
-  std::shared_ptr<const AirfoilTable> airfoil(const std::string& p) const override {
-    return std::make_shared<AirfoilTable>(AirfoilTable::read(p));
-  }
-};
+using QuietServices = test_support::NullServices;
 
 Params make_params(const std::map<std::string, ParamValue>& over) {
   Params p("blade", SourceLocation{"test.yaml", 1, 1});
@@ -88,7 +82,7 @@ HoverRun run_hover(WeissingerL& blade, const RotorSetup& rotor, double collectiv
       const Points& cp = blade.control_points();
       Points onset = (-run.lambda * rotor.tip_speed() * rotor.e3).replicate(1, cp.cols());
       run.lambda_used = run.lambda;
-      blade.solve(s, onset, run.sol);
+      blade.solve(s, onset, Points::Zero(3, cp.cols()), run.sol);
       VortexElements rel;
       blade.release(rel);
       run.released += static_cast<long>(rel.size());
@@ -212,8 +206,8 @@ TEST(WeissingerL, LatticeAndReleasedVorticityAreDivergenceFree) {
     st.theta0 = deg2rad(8.0) + 0.02 * std::sin(n);  // unsteady: non-zero shed vorticity
     blade.set_kinematics(s, st);
     BladeSolution sol;
-    blade.solve(s, Points::Constant(3, blade.control_points().cols(), -3.0).cwiseProduct(
-                       rotor.e3.replicate(1, blade.control_points().cols())), sol);
+    const Eigen::Index nc = blade.control_points().cols();
+    blade.solve(s, Points::Constant(3, nc, -3.0).cwiseProduct(rotor.e3.replicate(1, nc)), Points::Zero(3, nc), sol);
     gmax = std::max(gmax, sol.gamma.cwiseAbs().maxCoeff());
     const wl::SegmentSet& kept = blade.lattice().segments();
     worst_kept = std::max(worst_kept, node_imbalance(kept.a, kept.b, kept.g));
@@ -304,7 +298,7 @@ double forward_flight_thrust(int max_iterations, int& unconverged, int& reverse,
     const Points& cp = blade.control_points();
     const Vec3 u = rotor.tip_speed() * Vec3(mu, 0.0, -lambda);
     BladeSolution sol;
-    blade.solve(s, u.replicate(1, cp.cols()), sol);
+    blade.solve(s, u.replicate(1, cp.cols()), Points::Zero(3, cp.cols()), sol);
     if (!blade.lattice().state().converged) ++unconverged;
     worst = std::max(worst, blade.lattice().state().residual);
     for (int i = 0; i < sol.alpha.size(); ++i)

@@ -4,6 +4,9 @@
 //  1. sets the kinematics (azimuth, pitch inputs) — set_kinematics();
 //  2. evaluates the onset velocity at control_points(): V∞ + wake + bodies + other surfaces;
 //  3. calls solve(), which includes the surface's own self-influence and fills a BladeSolution;
+//     it also gets the wake model's share of the onset, so that a correction meant for the rotor's
+//     own momentum inflow (Prandtl's tip loss in strip theory) acts on that share only and not on
+//     the velocity the bodies or the other rotors' blades induce;
 //  4. collects release(): the shed and trailed vorticity that leaves the surface's near lattice.
 // As a VelocitySource it induces the velocity of its bound vortices and unreleased near lattice,
 // so the other rotor of a coaxial pair and the bodies feel the blades passing.
@@ -23,8 +26,10 @@ class ROTORLAB_VISIBLE LiftingSurface : public VelocitySource {
   virtual void set_kinematics(const SubStep& s, const RotorState& state) = 0;
   /// Where the onset velocity is needed (3×N, global [m]); valid after set_kinematics().
   virtual const Points& control_points() const = 0;
-  /// Solves the blade loads for the onset velocity (external only) at control_points().
-  virtual void solve(const SubStep& s, PointsIn onset, BladeSolution& out) = 0;
+  /// Solves the blade loads for the onset velocity (external only) at control_points(). `wake` is
+  /// the part of `onset` the wake model induces (3×N, zero without a wake): under a momentum-theory
+  /// wake (uniform_inflow) the rotor's own inflow, or its coaxial group's.
+  virtual void solve(const SubStep& s, PointsIn onset, PointsIn wake, BladeSolution& out) = 0;
   /// Appends vorticity leaving the surface since the last call (empty for strip theory).
   virtual void release(VortexElements& out) {}
   /// The near wake this surface keeps (valid after initialize); none for strip theory. The kernel

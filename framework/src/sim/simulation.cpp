@@ -219,11 +219,19 @@ struct Simulation::Impl {
     maps.resize(setups.size());
   }
 
-  Points onset_at(PointsIn pts, const VelocitySource* self) const {
+  // The onset at pts: V∞ + in transit + wake + bodies + surfaces, leaving out `self`. With
+  // `wake_part`, the wake's share of it is returned there as well (zero without a wake).
+  Points onset_at(PointsIn pts, const VelocitySource* self, Points* wake_part = nullptr) const {
     Points u(3, pts.cols());
     u.colwise() = cfg.flight.freestream;
     if (count_transit && in_transit.size() > 0) evaluate_velocity(transit_source, pts, u);
-    if (wake && wake.get() != self) evaluate_velocity(*wake, pts, u);
+    if (wake_part) {
+      wake_part->setZero(3, pts.cols());
+      if (wake && wake.get() != self) evaluate_velocity(*wake, pts, *wake_part);
+      u += *wake_part;
+    } else if (wake && wake.get() != self) {
+      evaluate_velocity(*wake, pts, u);
+    }
     for (std::size_t i : body_order)
       if (bodies[i].get() != self) evaluate_velocity(*bodies[i], pts, u);
     for (std::size_t i : rotor_order)
@@ -283,11 +291,11 @@ struct Simulation::Impl {
       }
       // Jacobi: every surface's onset from the same state (the others' previous sub-step), so the
       // result does not depend on the order of the rotors in the YAML.
-      std::vector<Points> onsets(surfaces.size());
+      std::vector<Points> onsets(surfaces.size()), wake_parts(surfaces.size());
       for (std::size_t i = 0; i < surfaces.size(); ++i)
-        onsets[i] = onset_at(surfaces[i]->control_points(), surfaces[i].get());
+        onsets[i] = onset_at(surfaces[i]->control_points(), surfaces[i].get(), &wake_parts[i]);
       for (std::size_t i : rotor_order) {
-        surfaces[i]->solve(ss, onsets[i], solutions[i]);
+        surfaces[i]->solve(ss, onsets[i], wake_parts[i], solutions[i]);
         surfaces[i]->release(released);
         count_solve(solve_stats[i], solutions[i], n);
       }
