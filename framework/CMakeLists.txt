@@ -54,7 +54,7 @@ endif()
 target_compile_definitions(rotorlab_kernel PRIVATE ROTORLAB_BUILDING_KERNEL
   ROTORLAB_SOURCE_REVISION="${ROTORLAB_SOURCE_REVISION}")
 target_include_directories(rotorlab_kernel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(rotorlab_kernel PUBLIC rotorlab::plugin_api PRIVATE yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS}
+target_link_libraries(rotorlab_kernel PUBLIC rotorlab::plugin_api PRIVATE yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 OpenSSL::Crypto ${CMAKE_DL_LIBS}
   ${ROTORLAB_KERNEL_PRIVATE_LIBS})
 set_target_properties(rotorlab_kernel PROPERTIES EXPORT_NAME kernel)
 install(TARGETS rotorlab_kernel rotorlab_plugin_api EXPORT rotorlabTargets

@@ -13,7 +13,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ROTORLAB_BUILD_DIR:-$root/build}
 
 # libopenmpi-dev, openmpi-bin: sweeps and studies under mpirun (librotorlab_mpi.so and its tests)
-packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev nlohmann-json3-dev libcli11-dev
+packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev nlohmann-json3-dev libcli11-dev libssl-dev
           libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy libopenmpi-dev openmpi-bin)
 # test mode also builds the libFuzzer targets with clang (tools/sanitize.sh) and reads the VTK
 # output with VTK's own Python readers (python3-vtk9, tests/integration/vtk_output_test.py)

@@ -2,6 +2,7 @@
 #include "integration/run_case.hpp"
 
 #include "app/cli.hpp"
+#include "output/output_writer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -220,6 +221,16 @@ TEST(Provenance, OnlyQuickSelectsTheQuickResolution) {
   const std::string s = read_file(quick + "/summary.json");
   EXPECT_NE(s.find("\"command\": \"rotorlab run " + pw + " -o " + quick + " --quiet --quick\""), std::string::npos) << s;
   EXPECT_NE(s.find("\"source_revision\": \""), std::string::npos);
+  // the composed case's SHA-256 is that of config.yaml as written: equal for the two runs of the
+  // same case, different for the quick one
+  const auto hash_in = [](const std::string& d) {
+    const std::string j = read_file(d + "/summary.json"), key = "\"case_sha256\": \"";
+    const auto at = j.find(key);
+    return at == std::string::npos ? std::string() : j.substr(at + key.size(), 64);
+  };
+  EXPECT_EQ(hash_in(quick), rotorlab::sha256_hex(read_file(quick + "/config.yaml")));
+  EXPECT_EQ(hash_in(plain).size(), 64u);
+  EXPECT_NE(hash_in(quick), hash_in(plain));
   // what was applied on top of the files, the parameters chosen on the experiment, and the
   // averaging window's own step count (1 revolution of 72 steps), not the run's
   EXPECT_NE(s.find("\"overrides\": [\n      \"time.revolutions=5\"\n    ]"), std::string::npos) << s;
@@ -283,7 +294,9 @@ TEST_P(RotorOrder, TheOrderOfTheYamlBlocksDoesNotChangeTheResult) {
   EXPECT_EQ(compared, 20);
   // The bodies feel the rotor wake (in the uniform-inflow slab the stream is uniform at the sphere:
   // no force in potential flow).
-  if (GetParam() != "uniform_inflow") EXPECT_GT(std::abs(summary_value(runs[0].dir, "nose", "CFz")), 1e-6);
+  if (GetParam() != "uniform_inflow") {
+    EXPECT_GT(std::abs(summary_value(runs[0].dir, "nose", "CFz")), 1e-6);
+  }
 }
 INSTANTIATE_TEST_SUITE_P(Wakes, RotorOrder, testing::Values("uniform_inflow", "prescribed_wake", "vtm"));
 

@@ -277,11 +277,12 @@ int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& h
   fs::remove(fs::path(a.out) / "summary.json", ec);  // never leave an old result behind
   ConfigNode composed = cfg.root;
   rebase_paths(composed);
-  write_file_atomic((fs::path(a.out) / "config.yaml").string(),
-                    "# composed case " + a.file + " (extends, quick: and --set applied; paths made absolute)\n" +
-                        composed.to_yaml());
+  const std::string composed_text =
+      "# composed case " + a.file + " (extends, quick: and --set applied; paths made absolute)\n" + composed.to_yaml();
+  write_file_atomic((fs::path(a.out) / "config.yaml").string(), composed_text);
   RunProvenance prov;
   prov.quick = a.quick;
+  prov.case_sha256 = sha256_hex(composed_text);
   prov.command = "rotorlab";
   for (const auto& s : args) prov.command += " " + s;
   RunResult result;

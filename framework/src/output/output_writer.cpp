@@ -3,6 +3,7 @@
 #include "output/json_writer.hpp"
 
 #include <fcntl.h>
+#include <openssl/evp.h>
 #include <omp.h>
 #include <unistd.h>
 
@@ -41,6 +42,20 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename '" + tmp + "' to '" + path + "'", errno);
 }
 
+std::string sha256_hex(const std::string& text) {
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  if (EVP_Digest(text.data(), text.size(), md, &len, EVP_sha256(), nullptr) != 1)
+    throw Error("SHA-256 failed (OpenSSL EVP_Digest)");
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < len; ++i) {
+    out += hex[md[i] >> 4];
+    out += hex[md[i] & 15];
+  }
+  return out;
+}
+
 void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHost& host,
                    const RunResult& r, const std::string& status, const std::string& error,
                    const RunProvenance& run) {
@@ -64,6 +79,7 @@ void write_summary(const std::string& dir, const CaseConfig& cfg, const PluginHo
   j.begin_object("run");
   j.value("quick", run.quick);
   j.value("command", run.command);
+  if (!run.case_sha256.empty()) j.value("case_sha256", run.case_sha256);
   j.value("steps", r.steps);
   j.begin_array("overrides");  // path=value applied on top of the case files: quick: block, then --set
   for (const auto& o : cfg.overrides) j.value("", o);

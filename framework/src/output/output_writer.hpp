@@ -16,7 +16,11 @@ namespace rotorlab {
 struct RunProvenance {
   bool quick = false;       ///< the case's quick: block was applied (--quick)
   std::string command;      ///< the command line
+  std::string case_sha256;  ///< SHA-256 of DIR/config.yaml as written (`sha256sum` reproduces it)
 };
+
+/// SHA-256 of `text` as 64 lower-case hexadecimal digits (OpenSSL's EVP digest; FIPS 180-4).
+ROTORLAB_API std::string sha256_hex(const std::string& text);
 
 /// summary.json: format_version, status ("ok", "untrimmed", "implausible" or "failed") with
 /// status_reasons when not ok, case, versions (with the source

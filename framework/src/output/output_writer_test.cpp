@@ -27,6 +27,14 @@ std::string contents(const fs::path& p) {
 
 }  // namespace
 
+// FIPS 180-2, appendix B.1 and B.2: the one-block and two-block test messages (digests as
+// printed there; coreutils sha256sum gives the same).
+TEST(OutputFiles, Sha256OfTheStandardTestMessages) {
+  EXPECT_EQ(rotorlab::sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(rotorlab::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+}
+
 // Issue 19: a failed write (here EFBIG under a file-size limit) is an error naming the file and
 // errno, and leaves no temporary file.
 TEST(OutputFiles, AFailedWriteNamesTheFileAndErrnoAndRemovesTheTemporary) {
