@@ -230,6 +230,7 @@ TEST(Provenance, OnlyQuickSelectsTheQuickResolution) {
   };
   EXPECT_EQ(hash_in(quick), rotorlab::sha256_hex(read_file(quick + "/config.yaml")));
   EXPECT_EQ(hash_in(plain).size(), 64u);
+  EXPECT_EQ(hash_in(ci), hash_in(plain));
   EXPECT_NE(hash_in(quick), hash_in(plain));
   // what was applied on top of the files, the parameters chosen on the experiment, and the
   // averaging window's own step count (1 revolution of 72 steps), not the run's
