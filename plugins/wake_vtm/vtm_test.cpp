@@ -37,8 +37,12 @@ Params lossless(double h, std::map<std::string, ParamValue> over = {}) {
 }
 
 // 2-D periodic scalar advection with the plugin's 1-D WAF flux, Strang-alternated XY / YX sweeps:
-// a Lamb–Oseen core q = exp(−r²/a²) carried 100 cells; returns (peak ratio, ν_eff/(U h)) where
-// a² grows as a² + 4 ν t (second moment, isotropic equivalent).
+// a Lamb–Oseen core q = exp(−r²/a²), as cell averages, carried 100 cells along its path (|U| T =
+// 100 h) at the CFL number `cfl` of the faster axis; returns (peak ratio, ν_eff/(U h)) where a²
+// grows as a² + 4 ν t (second moment, isotropic equivalent). These are the conventions of the
+// note's reference experiment, which its text leaves open: with the core point-sampled at cell
+// centres, or with the diagonal carried 100 cells per axis, rows of the table are missed by up to
+// 0.07 in the peak.
 std::pair<double, double> advect_2d(double a_over_h, bool diagonal, double cfl, vtm::Limiter lim) {
   const int N = 128;
   std::vector<double> q(N * N), t(N * N);
@@ -64,16 +68,17 @@ std::pair<double, double> advect_2d(double a_over_h, bool diagonal, double cfl, 
       }
     a2 = s / m;  // = a² for a Gaussian exp(−r²/a²) (second moment a²/2 per axis)
   };
+  // cell average of exp(−x²/a²) over [i, i + 1] is (√π a/2)(erf((i + 1 − c0)/a) − erf((i − c0)/a))
+  std::vector<double> g(N);
+  for (int i = 0; i < N; ++i)
+    g[i] = 0.5 * std::sqrt(kPi) * a_over_h * (std::erf((i + 1 - c0) / a_over_h) - std::erf((i - c0) / a_over_h));
   for (int j = 0; j < N; ++j)
-    for (int i = 0; i < N; ++i) {
-      const double r2 = (i + 0.5 - c0) * (i + 0.5 - c0) + (j + 0.5 - c0) * (j + 0.5 - c0);
-      q[i + N * j] = std::exp(-r2 / (a_over_h * a_over_h));
-    }
+    for (int i = 0; i < N; ++i) q[i + N * j] = g[i] * g[j];
   double p0, a20;
   moments(q, p0, a20);
   const double ux = diagonal ? std::sqrt(0.5) : 1.0, uy = diagonal ? std::sqrt(0.5) : 0.0;
   const double umax = std::max(ux, uy), dt = cfl / umax;  // h = 1
-  const int steps = static_cast<int>(std::round(100.0 / (umax * dt)));
+  const int steps = static_cast<int>(std::round(100.0 / (std::hypot(ux, uy) * dt)));
   auto sweep = [&](int axis, double u) {
     if (u == 0.0) return;
     const double c = u * dt;
@@ -97,26 +102,26 @@ std::pair<double, double> advect_2d(double a_over_h, bool diagonal, double cfl, 
 
 }  // namespace
 
-// shared/design/vtm.md §8.5 [M]: WAF-Superbee, 128² periodic grid, 100 cells of travel. The note's
-// regression band is ±0.005 on the peak; the initial field here is point-sampled at cell centres
-// (the note does not say which), so the band is ±0.02 on the peak (±0.03 on the diagonal, where the
-// point-sampled start differs most: measured −0.022) and ±0.004 on ν_eff (U h units).
+// shared/design/vtm.md §8.5 [M]: WAF-Superbee, 128² periodic grid, 100 cells of travel, all eight
+// rows of the table at the note's regression band, ±0.005 on the peak ratio and on ν_eff (U h).
 TEST(VtmOperator, WafSuperbeeMatchesTheReferenceDiffusionTable) {
   struct Row { double a; bool diag; double cfl; double peak, nu; };
-  const Row rows[] = {{2, false, 0.5, 0.596, 0.006}, {2, false, 0.9, 0.800, 0.002},
-                      {4, true, 0.9, 0.912, -0.003}, {4, false, 0.5, 0.869, -0.002}};
+  const Row rows[] = {{2, false, 0.5, 0.596, 0.006}, {2, false, 0.9, 0.800, 0.002}, {2, true, 0.5, 0.404, 0.009},
+                      {2, true, 0.9, 0.696, 0.002},  {4, false, 0.5, 0.869, -0.002}, {4, false, 0.9, 0.944, -0.002},
+                      {4, true, 0.5, 0.780, -0.005}, {4, true, 0.9, 0.912, -0.003}};
   for (const Row& r : rows) {
     const auto [peak, nu] = advect_2d(r.a, r.diag, r.cfl, vtm::Limiter::Superbee);
-    std::printf("a/h %g %s cfl %.1f: peak %.3f (ref %.3f) nu %.4f (ref %.3f)\n", r.a, r.diag ? "diag" : "axis",
+    std::printf("a/h %g %s cfl %.1f: peak %.4f (ref %.3f) nu %.4f (ref %.3f)\n", r.a, r.diag ? "diag" : "axis",
                 r.cfl, peak, r.peak, nu, r.nu);
-    EXPECT_NEAR(peak, r.peak, r.diag ? 0.03 : 0.02) << "a/h " << r.a << (r.diag ? " diag" : " axis") << " cfl " << r.cfl;
-    EXPECT_NEAR(nu, r.nu, 0.004) << "a/h " << r.a << (r.diag ? " diag" : " axis") << " cfl " << r.cfl;
+    EXPECT_NEAR(peak, r.peak, 0.005) << "a/h " << r.a << (r.diag ? " diag" : " axis") << " cfl " << r.cfl;
+    EXPECT_NEAR(nu, r.nu, 0.005) << "a/h " << r.a << (r.diag ? " diag" : " axis") << " cfl " << r.cfl;
   }
-  // First-order upwind: modified equation ν = (U h / 2)(1 − c) per axis → 0.125 isotropic at c = 0.5.
+  // First-order upwind: modified equation ν = (U h / 2)(1 − c) per axis → 0.125 isotropic at c = 0.5;
+  // the table's upwind peak 0.211 at the same band.
   const auto [pu, nuu] = advect_2d(2, false, 0.5, vtm::Limiter::Upwind);
-  std::printf("upwind a/h 2 axis cfl 0.5: peak %.3f (ref 0.211) nu %.4f (ref 0.125)\n", pu, nuu);
+  std::printf("upwind a/h 2 axis cfl 0.5: peak %.4f (ref 0.211) nu %.4f (ref 0.125)\n", pu, nuu);
   EXPECT_NEAR(nuu, 0.125, 0.005);
-  EXPECT_NEAR(pu, 0.211, 0.02);
+  EXPECT_NEAR(pu, 0.211, 0.005);
 }
 
 // Deposition is exact for Σ ω h³ = Σ Γ (b − a), whatever the segment crosses.
