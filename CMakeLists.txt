@@ -88,4 +88,5 @@ install(FILES ${PROJECT_BINARY_DIR}/rotorlabConfig.cmake ${PROJECT_BINARY_DIR}/r
 install(DIRECTORY data/ DESTINATION share/rotorlab/data)
 install(DIRECTORY configs/ DESTINATION share/rotorlab/configs)
 install(DIRECTORY templates/ DESTINATION share/rotorlab/templates)
-install(FILES tools/study_report.py tools/study_analysis.py tools/sweep_plot.py DESTINATION share/rotorlab/tools)
+install(FILES tools/study_report.py tools/study_analysis.py tools/sweep_plot.py tools/validation_report.py
+  DESTINATION share/rotorlab/tools)

@@ -5,7 +5,7 @@
 # wake (docs/weissinger_l.md, "Near wake with uniform inflow"). The tip loss being explicit, the
 # induced-power factor of the strip-theory case is set back to kappa = 1.
 extends: caradonna_tung_hover.yaml
-remove: [blade.stations]
+remove: [blade.stations, fitted]   # κ = 1 here (no induced-power factor): nothing is fitted
 name: caradonna_tung_hover_8deg_weissinger_l
 blade:
   type: weissinger_l

@@ -142,7 +142,7 @@ TEST(Fitted, AnEntryWhoseBlockWasReplacedOnTheCommandLineIsDropped) {
 // Every command answers --help with its usage on stdout and exit code 0 (they had treated it as an
 // unknown option or a file name).
 TEST(CommandLine, EveryCommandAnswersHelp) {
-  for (const std::string cmd : {"run", "check", "study", "sweep", "plugins", "describe", "bench"}) {
+  for (const std::string cmd : {"run", "check", "study", "sweep", "validate", "plugins", "describe", "bench"}) {
     testing::internal::CaptureStdout();
     const int rc = rotorlab::cli_main({cmd, "--help"});
     const std::string out = testing::internal::GetCapturedStdout();
@@ -184,7 +184,8 @@ TEST(CommandLine, EveryShippedCaseTakesEachWakeModel) {
     const std::string f = e.path().string(), name = e.path().filename().string();
     if (e.path().extension() != ".yaml" || f.find("/invalid/") != std::string::npos ||
         f.find("/presets/") != std::string::npos || f.find("/sweeps/") != std::string::npos ||
-        name.rfind("study", 0) == 0 || name.rfind("part_", 0) == 0 || name == "wake_comparison.yaml")
+        name.rfind("study", 0) == 0 || name.rfind("part_", 0) == 0 || name == "wake_comparison.yaml" ||
+        name == "suite.yaml")
       continue;
     for (const std::string w : {"uniform_inflow", "prescribed_wake", "vtm"}) {
       const RunOutput r = run_rotorlab({"check", f, "--set", "wake.type=" + w});

@@ -20,6 +20,7 @@
 #endif
 #if __has_include("study/study.hpp")
 #include "study/study.hpp"
+#include "study/validate.hpp"
 #define ROTORLAB_HAVE_STUDY 1
 #include "sweep/sweep.hpp"
 #endif
@@ -46,7 +47,8 @@ const char* kUsage =
     "  check CASE [--set path=value]... [--unset path]... [--quick] validate a case, run nothing\n"
     "  study STUDY -o DIR [-j N] [--quick] [--quiet] [--force]      run variants and write a report\n"
     "  sweep SWEEP -o DIR [-j N] [--quick] [--force] [--quiet]      one case at many points, one table\n"
-    "  (study and sweep also run under mpirun / srun, over the MPI ranks: docs/sweeps.md)\n"
+    "  validate [SUITE] -o DIR [-j N] [--docs FILE] [--only NAME]   cases against their measurements\n"
+    "  (study, sweep and validate also run under mpirun / srun, over the MPI ranks: docs/sweeps.md)\n"
     "  plugins                                                      list plugin types\n"
     "  describe TYPE|case [--markdown|--json]                       parameters of a type\n"
     "  describe --all [--markdown]                                  every type (docs/plugins.md)\n"
@@ -497,6 +499,22 @@ const std::map<std::string, const char*>& command_help() {
        "  --quick              every point at the case's quick resolution\n"
        "  --force              replace an earlier sweep's outputs\n"
        "  --quiet              no progress on stderr\n"},
+      {"validate",
+       "usage: rotorlab validate [SUITE] -o DIR [options]\n"
+       "Runs every case of a validation suite (default configs/validation/suite.yaml) at its documented\n"
+       "resolution into DIR/<case>, compares each with its measurement and writes DIR/validation.md\n"
+       "(docs/validation.md): error, band, prediction or fit, run time per case.\n"
+       "  -o, --output DIR     output directory; must not exist or be empty unless --force\n"
+       "  -j, --jobs N         cases run at once (per MPI rank; default 1)\n"
+       "  --threads N          OpenMP threads of each case (default: the allocation / N)\n"
+       "  --quick              every case at its quick resolution (a smoke test, not a validation)\n"
+       "  --docs FILE          also write the generated part of FILE (docs/validation.md) and its figures\n"
+       "  --baseline FILE      fail (exit 1) when a prediction differs from FILE by more than 1e-6 relative\n"
+       "  --write-baseline FILE  write the predictions to FILE (tests/baselines/validation_quick.json)\n"
+       "  --force              replace an earlier validation's outputs\n"
+       "  --only NAME          run one case again, then rewrite the report\n"
+       "  --report-only        rewrite the report from the runs in DIR\n"
+       "  --quiet              no progress on stderr\n"},
       {"plugins", "usage: rotorlab plugins\nLists every plugin type: kind, type, plugin, version, description.\n"},
       {"describe",
        "usage: rotorlab describe TYPE|case [--markdown|--json]\n"
@@ -558,6 +576,7 @@ int cli_main(const std::vector<std::string>& args) {
     }
 #ifdef ROTORLAB_HAVE_STUDY
     if (cmd == "study") return study_main(std::vector<std::string>(args.begin() + 1, args.end()));
+    if (cmd == "validate") return validate_main(std::vector<std::string>(args.begin() + 1, args.end()));
     if (cmd == "sweep") return sweep_main(std::vector<std::string>(args.begin() + 1, args.end()));
 #endif
   } catch (const ConfigError& e) {
@@ -571,7 +590,8 @@ int cli_main(const std::vector<std::string>& args) {
     return 1;
   }
   return usage_error("unknown command '" + cmd + "'; " +
-                     suggestion(cmd, {"run", "check", "study", "sweep", "plugins", "describe", "bench"}, "valid commands"));
+                     suggestion(cmd, {"run", "check", "study", "sweep", "validate", "plugins", "describe", "bench"},
+                                "valid commands"));
 }
 
 }  // namespace rotorlab

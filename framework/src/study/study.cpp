@@ -26,13 +26,6 @@ const char* kStudyUsage =
     "                      [--report-only]\n"
     "       mpirun -np R rotorlab study STUDY.yaml -o DIR [-j N] [--threads N] ...\n";
 
-struct Variant {
-  std::string name, label, file;  // file: absolute case path
-  std::vector<std::string> unsets;  ///< --unset paths, before the sets
-  std::vector<std::string> sets;
-  int exit_code = -1;             // -1: not run by this invocation
-};
-
 struct Study {
   std::string file, name, title;
   std::vector<Variant> variants;
@@ -42,6 +35,8 @@ struct Study {
   std::string propulsor = "prop", body = "fuselage";
   long prop_revs = 17, main_revs = 4;
 };
+
+}  // namespace
 
 std::vector<std::string> scalars(const ConfigNode& n, const std::string& path, std::vector<Diagnostic>& d) {
   std::vector<std::string> out;
@@ -64,6 +59,40 @@ void check_keys(const ConfigNode& n, const std::string& path, const std::vector<
       d.push_back(Diagnostic{e.key_loc, path.empty() ? e.key : path + "." + e.key, "unknown key",
                              suggestion(e.key, valid, "valid keys")});
 }
+
+Variant read_variant(const ConfigNode& v, const std::string& path, const fs::path& dir,
+                     const std::vector<std::string>& extra_keys, std::set<std::string>& names,
+                     std::vector<Diagnostic>& d) {
+  std::vector<std::string> keys{"name", "label", "case", "unset", "set"};
+  keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
+  check_keys(v, path, keys, d);
+  Variant var;
+  const ConfigNode* n = v.find("name");
+  const ConfigNode* c = v.find("case");
+  if (!n || !n->is_scalar() || n->scalar.empty() || n->scalar.find('/') != std::string::npos)
+    d.push_back(Diagnostic{n ? n->loc : v.loc, path + ".name", "missing or invalid name (a folder name)", ""});
+  else if (!names.insert(n->scalar).second)
+    d.push_back(Diagnostic{n->loc, path + ".name", "duplicate name '" + n->scalar + "'", ""});
+  else
+    var.name = n->scalar;
+  if (!c || !c->is_scalar()) {
+    d.push_back(Diagnostic{c ? c->loc : v.loc, path + ".case", "missing case file", ""});
+  } else {
+    fs::path f(c->scalar);
+    if (f.is_relative()) f = dir / f;
+    var.file = f.lexically_normal().string();
+    if (!fs::exists(f))
+      d.push_back(Diagnostic{c->loc, path + ".case", "file not found: '" + var.file + "'",
+                             "case paths are relative to the file that names them"});
+  }
+  const ConfigNode* l = v.find("label");
+  var.label = l && l->is_scalar() ? l->scalar : var.name;
+  if (const ConfigNode* us = v.find("unset")) var.unsets = scalars(*us, path + ".unset", d);
+  if (const ConfigNode* st = v.find("set")) var.sets = scalars(*st, path + ".set", d);
+  return var;
+}
+
+namespace {
 
 Study read_study(const std::string& file) {
   const ConfigNode root = read_yaml_file(file);
@@ -88,31 +117,7 @@ Study read_study(const std::string& file) {
         d.push_back(Diagnostic{v.loc, path, "expected {name, case, label, set}", ""});
         continue;
       }
-      check_keys(v, path, {"name", "label", "case", "unset", "set"}, d);
-      Variant var;
-      const ConfigNode* n = v.find("name");
-      const ConfigNode* c = v.find("case");
-      if (!n || !n->is_scalar() || n->scalar.empty() || n->scalar.find('/') != std::string::npos)
-        d.push_back(Diagnostic{n ? n->loc : v.loc, path + ".name", "missing or invalid name (a folder name)", ""});
-      else if (!names.insert(n->scalar).second)
-        d.push_back(Diagnostic{n->loc, path + ".name", "duplicate variant name '" + n->scalar + "'", ""});
-      else
-        var.name = n->scalar;
-      if (!c || !c->is_scalar()) {
-        d.push_back(Diagnostic{c ? c->loc : v.loc, path + ".case", "missing case file", ""});
-      } else {
-        fs::path f(c->scalar);
-        if (f.is_relative()) f = dir / f;
-        var.file = f.lexically_normal().string();
-        if (!fs::exists(f))
-          d.push_back(Diagnostic{c->loc, path + ".case", "file not found: '" + var.file + "'",
-                                 "case paths are relative to the study file"});
-      }
-      const ConfigNode* l = v.find("label");
-      var.label = l && l->is_scalar() ? l->scalar : var.name;
-      if (const ConfigNode* us = v.find("unset")) var.unsets = scalars(*us, path + ".unset", d);
-      if (const ConfigNode* st = v.find("set")) var.sets = scalars(*st, path + ".set", d);
-      s.variants.push_back(var);
+      s.variants.push_back(read_variant(v, path, dir, {}, names, d));
     }
   if (const ConfigNode* df = root.find("differences")) {
     if (!df->is_seq()) d.push_back(Diagnostic{df->loc, "differences", "expected a list of [a, b] pairs", ""});
@@ -229,104 +234,130 @@ bool refuse_non_empty_output(const std::string& out, const std::string& what) {
 
 std::string tools_dir() { return shipped_dir("ROTORLAB_TOOLS_DIR", ROTORLAB_TOOLS_DIR, "tools"); }
 
+std::string parse_runner_args(const std::vector<std::string>& args, RunnerArgs& a, PoolOptions& pool,
+                              const std::function<void(CLI::App&)>& extra, const std::string& valid,
+                              const char* missing_file) {
+  CLI::App app;
+  app.set_help_flag();
+  PoolArgs pa;
+  app.add_option("FILE", a.positional);
+  app.add_option("-o,--output", a.out)->expected(1);
+  app.add_option("--only", a.only)->expected(1);
+  add_pool_options(app, pa);
+  app.add_flag("--quick", a.quick);
+  app.add_flag("--quiet", a.quiet);
+  app.add_flag("--report-only", a.report_only);
+  app.add_flag("--force", a.force);
+  if (extra) extra(app);
+  std::string err = parse_cli(app, args, 0, valid);
+  if (err.empty()) err = apply_pool_args(pa, pool);
+  if (err.empty() && a.positional.size() > 1) err = "unexpected argument '" + a.positional[1] + "'";
+  if (err.empty() && missing_file && a.positional.empty()) err = missing_file;
+  if (err.empty() && a.out.empty()) err = "missing -o DIR";
+  return err;
+}
+
+bool unknown_name(const std::string& only, const std::vector<Variant>& variants, const std::string& noun) {
+  if (only.empty() || std::any_of(variants.begin(), variants.end(), [&](const Variant& v) { return v.name == only; }))
+    return false;
+  std::vector<std::string> n;
+  for (const auto& v : variants) n.push_back(v.name);
+  std::fprintf(stderr, "rotorlab: error: no %s '%s'\n  hint: %s\n", noun.c_str(), only.c_str(),
+               suggestion(only, n, noun + "s").c_str());
+  return true;
+}
+
+int run_report_script(const std::string& script, const std::string& manifest, const std::string& extra, bool quiet) {
+  const std::string path = (fs::path(tools_dir()) / script).string();
+  if (!fs::exists(path)) {
+    std::fprintf(stderr, "rotorlab: error: report script not found: %s (set ROTORLAB_TOOLS_DIR)\n", path.c_str());
+    return 1;
+  }
+  const std::string cmd = python3_command() + " " + shell_quote(path) + " " + shell_quote(manifest) + extra +
+                          (quiet ? " --quiet" : "");
+  if (std::system(cmd.c_str()) != 0) {
+    std::fprintf(stderr, "rotorlab: error: the report script failed (%s)\n", cmd.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+bool run_variants(std::vector<Variant>& variants, const std::string& out, const std::vector<std::string>& quick_sets,
+                  bool quick, bool quiet, const std::string& only, const RunLabels& what, PointPool& pool,
+                  const PoolOptions& opt) {
+  bool failed = false;
+  // every variant is a child `rotorlab run` with its messages in DIR/<variant>.log
+  const std::string exe = point_executable();
+  std::vector<PointJob> jobs;
+  std::vector<std::size_t> which;
+  for (std::size_t k = 0; k < variants.size(); ++k) {
+    const Variant& v = variants[k];
+    if (!only.empty() && v.name != only) continue;
+    const fs::path dir = fs::absolute(out) / v.name;
+    PointJob job;
+    job.argv = {exe, "run", v.file, "-o", dir.string(), "--force"};
+    for (const auto& x : v.unsets) job.argv.push_back("--unset"), job.argv.push_back(x);
+    for (const auto& x : v.sets) job.argv.push_back("--set"), job.argv.push_back(x);
+    if (quick) {
+      for (const auto& x : quick_sets) job.argv.push_back("--set"), job.argv.push_back(x);
+      job.argv.push_back("--quick");
+    }
+    if (quiet) job.argv.push_back("--quiet");
+    job.log = dir.string() + ".log";
+    jobs.push_back(std::move(job));
+    which.push_back(k);
+  }
+  std::fprintf(stderr, "[rotorlab] %s: %zu %s%s, %s\n", what.header.c_str(), jobs.size(), what.noun.c_str(),
+               jobs.size() == 1 ? "" : "s", pool.describe(opt).c_str());
+  const auto results = pool.run(jobs, opt, [&](std::size_t i, const PointResult& r) {
+    const Variant& v = variants[which[i]];
+    if (r.exit_code != 0)
+      std::fprintf(stderr, "[rotorlab] %s: %s '%s' failed (exit %d%s%s; its messages: %s); continuing\n",
+                   what.prefix.c_str(), what.noun.c_str(), v.name.c_str(), r.exit_code, r.where.empty() ? "" : ", ", r.where.c_str(), jobs[i].log.c_str());
+    else if (!quiet)
+      std::fprintf(stderr, "[rotorlab] %s: %s '%s' done%s%s\n", what.prefix.c_str(), what.noun.c_str(), v.name.c_str(),
+                   r.where.empty() ? "" : " on ", r.where.c_str());
+  });
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    Variant& v = variants[which[i]];
+    v.exit_code = results[i].exit_code;
+    failed = failed || v.exit_code != 0;
+    // the report reads the run folders: under MPI they must be on a file system rank 0 sees
+    if (v.exit_code == 0 && !fs::exists(fs::path(out) / v.name / "summary.json")) {
+      std::fprintf(stderr,
+                   "rotorlab: error: %s '%s' ran (%s) but %s/%s/summary.json is not here: the report needs every "
+                   "%s's folder, so DIR must be on a file system that all MPI ranks share\n",
+                   what.noun.c_str(), v.name.c_str(), results[i].where.c_str(), out.c_str(), v.name.c_str(), what.noun.c_str());
+      failed = true;
+    }
+  }
+  return !failed;
+}
+
+
 namespace {
 
 int study_root(const std::vector<std::string>& args, PointPool& pool) {
-  std::string file, out, only;
+  RunnerArgs a;
   PoolOptions opt;
-  bool quick = false, quiet = false, report_only = false, force = false;
-  CLI::App app;
-  app.set_help_flag();
-  std::vector<std::string> positional;
-  PoolArgs pa;
-  app.add_option("STUDY", positional);
-  app.add_option("-o,--output", out)->expected(1);
-  app.add_option("--only", only)->expected(1);
-  add_pool_options(app, pa);
-  app.add_flag("--quick", quick);
-  app.add_flag("--quiet", quiet);
-  app.add_flag("--report-only", report_only);
-  app.add_flag("--force", force);
-  std::string err = parse_cli(app, args, 0, "-o, -j, --threads, --quick, --quiet, --force, --only, --report-only");
-  if (err.empty()) err = apply_pool_args(pa, opt);
-  if (err.empty() && positional.size() > 1) err = "unexpected argument '" + positional[1] + "'";
-  if (err.empty() && positional.empty()) err = "missing STUDY file";
-  if (err.empty() && out.empty()) err = "missing -o DIR";
+  const std::string err = parse_runner_args(args, a, opt, nullptr, "-o, -j, --threads, --quick, --quiet, --force, --only, --report-only",
+                                            "missing STUDY file");
   if (!err.empty()) return std::fprintf(stderr, "rotorlab: error: %s\n%s", err.c_str(), kStudyUsage), 2;
-  file = positional[0];
-  Study s = read_study(file);  // ConfigError → exit 2 in cli_main
-  if (!only.empty() && std::none_of(s.variants.begin(), s.variants.end(), [&](const Variant& v) { return v.name == only; })) {
-    std::vector<std::string> n;
-    for (const auto& v : s.variants) n.push_back(v.name);
-    std::fprintf(stderr, "rotorlab: error: no variant '%s'\n  hint: %s\n", only.c_str(), suggestion(only, n, "variants").c_str());
-    return 2;
-  }
+  const std::string &out = a.out, &only = a.only;
+  const bool quick = a.quick, quiet = a.quiet, report_only = a.report_only, force = a.force;
+  Study s = read_study(a.positional[0]);  // ConfigError → exit 2 in cli_main
+  if (unknown_name(only, s.variants, "variant")) return 2;
   // The study owns DIR: a non-empty one is refused unless --force, or unless it is asked to rerun
   // one variant (--only) or only to rewrite the report (--report-only); its runs then replace
   // their own earlier outputs.
   if (!force && only.empty() && !report_only && refuse_non_empty_output(out, "study")) return 2;
   fs::create_directories(out);
   bool failed = false;
-  if (!report_only) {
-    // every variant is a child `rotorlab run` with its messages in DIR/<variant>.log
-    const std::string exe = point_executable();
-    std::vector<PointJob> jobs;
-    std::vector<std::size_t> which;
-    for (std::size_t k = 0; k < s.variants.size(); ++k) {
-      const Variant& v = s.variants[k];
-      if (!only.empty() && v.name != only) continue;
-      const fs::path dir = fs::absolute(out) / v.name;
-      PointJob job;
-      job.argv = {exe, "run", v.file, "-o", dir.string(), "--force"};
-      for (const auto& x : v.unsets) job.argv.push_back("--unset"), job.argv.push_back(x);
-      for (const auto& x : v.sets) job.argv.push_back("--set"), job.argv.push_back(x);
-      if (quick) {
-        for (const auto& x : s.quick_sets) job.argv.push_back("--set"), job.argv.push_back(x);
-        job.argv.push_back("--quick");
-      }
-      if (quiet) job.argv.push_back("--quiet");
-      job.log = dir.string() + ".log";
-      jobs.push_back(std::move(job));
-      which.push_back(k);
-    }
-    std::fprintf(stderr, "[rotorlab] study %s: %zu variant%s, %s\n", s.name.c_str(), jobs.size(), jobs.size() == 1 ? "" : "s",
-                 pool.describe(opt).c_str());
-    const auto results = pool.run(jobs, opt, [&](std::size_t i, const PointResult& r) {
-      const Variant& v = s.variants[which[i]];
-      if (r.exit_code != 0)
-        std::fprintf(stderr, "[rotorlab] study: variant '%s' failed (exit %d%s%s; its messages: %s); continuing\n",
-                     v.name.c_str(), r.exit_code, r.where.empty() ? "" : ", ", r.where.c_str(), jobs[i].log.c_str());
-      else if (!quiet)
-        std::fprintf(stderr, "[rotorlab] study: variant '%s' done%s%s\n", v.name.c_str(), r.where.empty() ? "" : " on ",
-                     r.where.c_str());
-    });
-    for (std::size_t i = 0; i < results.size(); ++i) {
-      Variant& v = s.variants[which[i]];
-      v.exit_code = results[i].exit_code;
-      failed = failed || v.exit_code != 0;
-      // the report reads the run folders: under MPI they must be on a file system rank 0 sees
-      if (v.exit_code == 0 && !fs::exists(fs::path(out) / v.name / "summary.json")) {
-        std::fprintf(stderr,
-                     "rotorlab: error: variant '%s' ran (%s) but %s/%s/summary.json is not here: the report needs every "
-                     "variant's folder, so DIR must be on a file system that all MPI ranks share\n",
-                     v.name.c_str(), results[i].where.c_str(), out.c_str(), v.name.c_str());
-        failed = true;
-      }
-    }
-  }
+  if (!report_only) failed = !run_variants(s.variants, out, s.quick_sets, quick, quiet, only,
+                                           RunLabels{"study", "study " + s.name, "variant"}, pool, opt);
   const std::string man = (fs::path(out) / "study.json").string();
   write_file_atomic(man, manifest(s, out, quick));
-  const std::string script = (fs::path(tools_dir()) / "study_report.py").string();
-  if (!fs::exists(script)) {
-    std::fprintf(stderr, "rotorlab: error: report script not found: %s (set ROTORLAB_TOOLS_DIR)\n", script.c_str());
-    return 1;
-  }
-  const std::string cmd = python3_command() + " " + shell_quote(script) + " " + shell_quote(man) + (quiet ? " --quiet" : "");
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::fprintf(stderr, "rotorlab: error: the report script failed (%s)\n", cmd.c_str());
-    return 1;
-  }
+  if (run_report_script("study_report.py", man, "", quiet) != 0) return 1;
   std::fprintf(stderr, "[rotorlab] study: wrote %s/report.md\n", out.c_str());
   return failed ? 1 : 0;
 }

@@ -27,10 +27,74 @@
 // code: 0 when every variant ran and the report was written, 1 when a variant or the report
 // failed, 2 for bad input.
 #pragma once
+#include "config/config_node.hpp"
+#include "config/diagnostics.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace rotorlab {
+
+class PointPool;
+struct PoolOptions;
+
+/// One run of a study or of a validation suite: a case file and its overrides.
+struct Variant {
+  std::string name, label, file;    ///< file: absolute case path
+  std::vector<std::string> unsets;  ///< --unset paths, before the sets
+  std::vector<std::string> sets;
+  int exit_code = -1;               ///< -1: not run by this invocation
+};
+
+/// A list of strings (or one) at `n`; anything else is a diagnostic at its line.
+std::vector<std::string> scalars(const ConfigNode& n, const std::string& path, std::vector<Diagnostic>& d);
+
+/// Keys of the map `n` that are not in `valid`, as diagnostics with a suggestion.
+void check_keys(const ConfigNode& n, const std::string& path, const std::vector<std::string>& valid,
+                std::vector<Diagnostic>& d);
+
+/// {name, label, case, unset, set} (+ `extra_keys`) of one entry; `case` relative to `dir`; names unique.
+Variant read_variant(const ConfigNode& v, const std::string& path, const std::filesystem::path& dir,
+                     const std::vector<std::string>& extra_keys, std::set<std::string>& names,
+                     std::vector<Diagnostic>& d);
+
+/// The command line a study and a validation share: FILE, -o DIR, --only NAME, -j N, --threads N,
+/// --quick, --quiet, --report-only, --force, plus `extra` options the caller declares.
+struct RunnerArgs {
+  std::vector<std::string> positional;
+  std::string out, only;
+  bool quick = false, quiet = false, report_only = false, force = false;
+};
+/// Parses `args`; an empty string, or the error message (e.g. "missing -o DIR"). `file_required`:
+/// the first positional (the study file) must be given.
+std::string parse_runner_args(const std::vector<std::string>& args, RunnerArgs& a, PoolOptions& pool,
+                              const std::function<void(CLI::App&)>& extra, const std::string& valid,
+                              const char* missing_file);
+
+/// `only` is not empty and names none of `variants`: prints "no NOUN 'only'" with a hint, true.
+bool unknown_name(const std::string& only, const std::vector<Variant>& variants, const std::string& noun);
+
+/// Runs tools/SCRIPT MANIFEST [extra] [--quiet] with Debian's python3; 0, or 1 with a message.
+int run_report_script(const std::string& script, const std::string& manifest, const std::string& extra, bool quiet);
+
+/// How progress names the runs: "[rotorlab] HEADER: 2 NOUNs, …", then "[rotorlab] PREFIX: NOUN 'x' done".
+struct RunLabels {
+  std::string prefix, header, noun;
+};
+
+/// Runs every variant (or only `only`) as `rotorlab run FILE -o OUT/NAME --force [--unset ..]
+/// [--set ..] [quick sets --quick] [--quiet]` through the pool, messages in OUT/NAME.log, and
+/// records each exit code. True when every run exited 0 and left its summary.json in OUT.
+bool run_variants(std::vector<Variant>& variants, const std::string& out, const std::vector<std::string>& quick_sets,
+                  bool quick, bool quiet, const std::string& only, const RunLabels& what, PointPool& pool,
+                  const PoolOptions& opt);
 
 /// Entry point of `rotorlab study ...` (args after the word `study`); returns the exit code.
 int study_main(const std::vector<std::string>& args);
