@@ -156,6 +156,13 @@ void WeissingerL::set_kinematics(const SubStep& s, const RotorState& state) {
     return;
   }
   const bool new_step = s.time > last_time_ + 1e-12 * std::max(1.0, std::abs(s.time));
+  // The sub-step is over: its last solve's α is the dynamic-stall history of the next one. (Kept
+  // until here, not stored at each solve, so that a coupling pass that solves the same sub-step
+  // again sees the previous sub-step's α, not its own.)
+  if (new_step && solved_) {
+    stall_.commit(solved_alpha_, solved_time_);
+    solved_ = false;
+  }
   lattice_->set_pose(pose, s.dt, new_step, Points());
   if (new_step) last_time_ = s.time;
 }
@@ -192,7 +199,9 @@ void WeissingerL::solve(const SubStep& s, PointsIn onset, PointsIn, BladeSolutio
                                           (warned_ == 5 ? "; further ones are counted in summary.json "
                                                           "(blade_solves), not logged"
                                                         : ""));
-  stall_.commit(st.alpha, s.time);
+  solved_ = true;
+  solved_alpha_ = st.alpha;
+  solved_time_ = s.time;
 
   const int Nb = rotor_.blades, N = panels_;
   out.resize(Nb, N);

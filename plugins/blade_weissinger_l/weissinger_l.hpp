@@ -90,6 +90,9 @@ class WeissingerL final : public rotorlab::LiftingSurface {
   std::vector<double> r_;           // node radii
   std::unique_ptr<rotorlab::wl::NearLattice> lattice_;
   rotorlab::wl::GormontStall stall_;
+  bool solved_ = false;            // α of the last solve, committed to stall_ when the sub-step ends
+  Eigen::VectorXd solved_alpha_;
+  double solved_time_ = 0.0;
   rotorlab::Points no_points_ = rotorlab::Points(3, 0);
   double last_time_ = -1e300;
   long warned_ = 0;

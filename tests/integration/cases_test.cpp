@@ -317,3 +317,54 @@ TEST_P(WakeSwap, CaradonnaTungThrustWithin10Percent) {
   EXPECT_NE(read_file(r.dir + "/config.yaml").find("type: weissinger_l"), std::string::npos);
 }
 INSTANTIATE_TEST_SUITE_P(Presets, WakeSwap, testing::Values("prescribed_wake", "vtm"));
+
+// Coupling (coupling: block). Two Weissinger-L rotors side by side, mirror images of each other
+// about the plane of flight (2.5R apart, counter-rotating, thin-airfoil sections so that each solve
+// has one root; Newton to 1e-11), uniform inflow, μ = 0.15, a cyclic input so that the circulation
+// changes with azimuth, 1 revolution at 36 steps. The answer known exactly is the symmetry: the two
+// rotors' C_T are equal. Jacobi treats both alike and keeps it bit for bit, with or without
+// corrections. With one pass each rotor sees the other a sub-step late: Jacobi's C_T are both
+// 1.5e-4 below the converged value; Gauss–Seidel solves one after the other, so its first rotor
+// is as far off and its second, which sees the first's new circulation, within 3e-6. Corrections
+// take the lag away (the first rotor then agrees with Jacobi to 8e-10), but the rotor solved
+// second keeps a bias of 1.7e-7 that no further pass removes (6 and 12 corrections agree to
+// 1e-15; renaming the rotors moves the bias to the other one). Not yet explained
+// (docs/design.md); bounded here at 1e-6 so that it cannot grow unnoticed. The second rotor of one
+// Gauss–Seidel pass must differ from Jacobi's by more than 1e-5, or the test shows nothing.
+TEST(Coupling, SchemesConvergeToTheSameCoupledSolution) {
+  const std::string af = kSrc + "/data/airfoils/naca0012.csv";
+  auto rotor = [&](const char* name, double y, const char* sense) {
+    return std::string("  ") + name + ": {hub: [0, " + std::to_string(y) + ", 0], rotation: " + sense +
+           ", tip_speed: 150, blades: 2, radius: 2.0, root_cutout: 0.3, chord: 0.2, airfoil: " + af +
+           ", collective_deg: 8, cyclic_c_deg: 3}\n";
+  };
+  const fs::path dir = fs::temp_directory_path() / ("rotorlab_coupling_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto run = [&](const std::string& scheme, int corrections) {
+    const std::string file = (dir / (scheme + std::to_string(corrections) + ".yaml")).string();
+    std::ofstream(file) << "name: side_by_side\nflight: {advance_ratio: 0.15}\nreference: {rotor: left}\n"
+                        << "rotors:\n" << rotor("left", -2.5, "ccw") << rotor("right", 2.5, "cw")
+                        << "blade: {type: weissinger_l, panels: 8, near_wake_deg: 30, near_wake_closure: open, "
+                           "section: thin_airfoil, tolerance: 1.0e-11}\n"
+                        << "wake: {type: uniform_inflow}\ntrim: {type: fixed_controls}\n"
+                        << "time: {revolutions: 1, steps_per_rev: 36, average_revs: 1}\n"
+                        << "coupling: {surfaces: " << scheme << ", corrections: " << corrections << "}\n";
+    const RunOutput r = run_case(file);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(read_file(r.dir + "/summary.json").find("\"status\": \"ok\""), std::string::npos) << scheme;
+    return std::pair<double, double>{summary_value(r.dir, "left", "CT"), summary_value(r.dir, "right", "CT")};
+  };
+  const auto j0 = run("jacobi", 0), g0 = run("gauss_seidel", 0);
+  const auto j6 = run("jacobi", 6), g6 = run("gauss_seidel", 6), g12 = run("gauss_seidel", 12);
+  const auto s6 = run("symmetric_gauss_seidel", 6);
+  EXPECT_EQ(j0.first, j0.second);  // the mirror symmetry, exactly
+  EXPECT_EQ(j6.first, j6.second);
+  EXPECT_NEAR(g6.first / g12.first, 1.0, 1e-12);  // Gauss–Seidel has converged
+  EXPECT_NEAR(g6.second / g12.second, 1.0, 1e-12);
+  for (const auto& x : {g6, s6}) {
+    EXPECT_NEAR(x.first / j6.first, 1.0, 1e-6) << x.first << " " << j6.first;
+    EXPECT_NEAR(x.second / j6.second, 1.0, 1e-6) << x.second << " " << j6.second;
+  }
+  EXPECT_GT(std::abs(g0.second / j0.second - 1.0), 1e-5) << g0.second << " " << j0.second;
+  fs::remove_all(dir);
+}

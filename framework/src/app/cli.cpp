@@ -392,7 +392,8 @@ int cmd_plugins(PluginHost& host) {
 
 std::vector<std::pair<std::string, ParamSchema>> kernel_schemas() {
   return {{"flight", flight_schema()}, {"reference", reference_schema()}, {"rotors.<name>", rotor_schema()},
-          {"time", time_schema()}, {"output", output_schema()}};
+          {"time", time_schema()}, {"coupling", coupling_schema()},
+          {"output", output_schema()}};
 }
 
 int cmd_describe(const std::vector<std::string>& args, PluginHost& host) {

@@ -87,6 +87,20 @@ ParamSchema time_schema() {
   return s;
 }
 
+ParamSchema coupling_schema() {
+  ParamSchema s("How the lifting surfaces are coupled within a blade sub-step (docs/design.md, time loop). Every "
+                "scheme goes through the rotors in the order of their names, so the YAML order changes nothing.");
+  s.optional<std::string>("surfaces", "jacobi",
+                          "jacobi: every surface from the others' previous sub-step; gauss_seidel: one after the "
+                          "other, each from the latest; symmetric_gauss_seidel: forward, then backward")
+      .one_of({"jacobi", "gauss_seidel", "symmetric_gauss_seidel"});
+  s.optional<int>("corrections", 0,
+                  "Extra passes per sub-step, each re-solving every surface with the others' new circulation (0: "
+                  "one pass)")
+      .range(0, 50);
+  return s;
+}
+
 ParamSchema output_schema() {
   ParamSchema s("What a run writes besides summary.json and loads.csv.");
   s.optional<bool>("blade_maps", true, "Write blade/<rotor>.csv azimuth × radius maps");
@@ -113,7 +127,7 @@ constexpr double kMaxAdvanceRatio = 2.0;
 
 const std::vector<std::string> kTopKeys{"name", "description", "plugins", "flight", "reference",
                                         "rotors", "blade", "wake", "trim", "bodies", "vehicle",
-                                        "time", "output", "quick", "fitted"};
+                                        "time", "coupling", "output", "quick", "fitted"};
 
 // A rotor or body name is a key in summary.json, a column prefix in loads.csv and a file name in
 // blade/ and body/: a word of letters, digits, '_' and '-' that starts with a letter or '_'.
@@ -195,6 +209,7 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
   Params rp = validate_block(block("reference"), reference_schema(), "reference", b.diags);
   Params tp = validate_block(block("time"), time_schema(), "time", b.diags);
   Params op = validate_block(block("output"), output_schema(), "output", b.diags);
+  Params cp = validate_block(block("coupling"), coupling_schema(), "coupling", b.diags);
 
   // rotors
   const ConfigNode* rotors = root.find("rotors");
@@ -570,6 +585,13 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
   c.blade_maps = op.get_or<bool>("blade_maps", true);
   c.blade_map_revs = op.get_or<int>("blade_map_revs", 1);
   c.vtk_every_steps = op.get_or<int>("vtk_every_steps", 0);
+  {
+    const std::string sc = cp.get_or<std::string>("surfaces", "jacobi");
+    c.coupling.surfaces = sc == "gauss_seidel"             ? CouplingConfig::Surfaces::kGaussSeidel
+                          : sc == "symmetric_gauss_seidel" ? CouplingConfig::Surfaces::kSymmetricGaussSeidel
+                                                           : CouplingConfig::Surfaces::kJacobi;
+    c.coupling.corrections = cp.get_or<int>("corrections", 0);
+  }
   if (const ConfigNode* pl = root.find("plugins"); pl && !pl->is_seq())
     b.error(pl->loc, "plugins", "expected a list of plugin library files");
   if (const ConfigNode* q = root.find("quick"); q && !q->is_map())

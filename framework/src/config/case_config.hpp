@@ -60,6 +60,13 @@ struct FittedParam {
   std::string note;        ///< how (may be empty)
 };
 
+/// The `coupling:` block: how lifting surfaces see each other within a blade sub-step.
+struct CouplingConfig {
+  enum class Surfaces { kJacobi, kGaussSeidel, kSymmetricGaussSeidel };
+  Surfaces surfaces = Surfaces::kJacobi;
+  int corrections = 0;  ///< extra passes per sub-step
+};
+
 struct CaseConfig {
   std::string file;
   std::vector<FittedParam> fitted;      ///< the `fitted:` block, in order
@@ -80,6 +87,7 @@ struct CaseConfig {
   TimeConfig time;
   bool blade_maps = true;
   int blade_map_revs = 1;  ///< revolutions covered by the blade maps
+  CouplingConfig coupling;
   int vtk_every_steps = 0;  ///< VTK snapshot interval in wake steps (0: the last step only)
   int map_stations = 0;  ///< 0: the blade model's stations
 };
@@ -95,5 +103,6 @@ ROTORLAB_API ParamSchema reference_schema();
 ROTORLAB_API ParamSchema rotor_schema();
 ROTORLAB_API ParamSchema time_schema();
 ROTORLAB_API ParamSchema output_schema();
+ROTORLAB_API ParamSchema coupling_schema();
 
 }  // namespace rotorlab

@@ -219,9 +219,10 @@ struct Simulation::Impl {
     maps.resize(setups.size());
   }
 
-  // The onset at pts: V∞ + in transit + wake + bodies + surfaces, leaving out `self`. With
+  // The onset at pts: V∞ + in transit + wake + bodies (+ surfaces), leaving out `self`. With
   // `wake_part`, the wake's share of it is returned there as well (zero without a wake).
-  Points onset_at(PointsIn pts, const VelocitySource* self, Points* wake_part = nullptr) const {
+  Points onset_at(PointsIn pts, const VelocitySource* self, Points* wake_part = nullptr,
+                  bool with_surfaces = true) const {
     Points u(3, pts.cols());
     u.colwise() = cfg.flight.freestream;
     if (count_transit && in_transit.size() > 0) evaluate_velocity(transit_source, pts, u);
@@ -234,8 +235,9 @@ struct Simulation::Impl {
     }
     for (std::size_t i : body_order)
       if (bodies[i].get() != self) evaluate_velocity(*bodies[i], pts, u);
-    for (std::size_t i : rotor_order)
-      if (surfaces[i].get() != self) evaluate_velocity(*surfaces[i], pts, u);
+    if (with_surfaces)
+      for (std::size_t i : rotor_order)
+        if (surfaces[i].get() != self) evaluate_velocity(*surfaces[i], pts, u);
     return u;
   }
 
@@ -274,6 +276,44 @@ struct Simulation::Impl {
     }
   }
 
+  // The lifting surfaces of one sub-step (coupling: block). What does not change within the
+  // sub-step (V∞, in transit, wake, bodies) is evaluated once per surface; each pass adds the other
+  // surfaces' velocity and solves. Jacobi: all onsets from the same state (the others' previous
+  // sub-step, or previous pass), then all solves; Gauss–Seidel: one surface after the other, each
+  // from the latest circulation; symmetric: a forward and a backward sweep. The rotors go in the
+  // order of their names, so the order of the YAML changes nothing.
+  void solve_surfaces(const SubStep& ss, long n, VortexElements& released) {
+    const std::size_t ns = surfaces.size();
+    std::vector<Points> fixed(ns), wake_parts(ns);
+    for (std::size_t i = 0; i < ns; ++i)
+      fixed[i] = onset_at(surfaces[i]->control_points(), surfaces[i].get(), &wake_parts[i], false);
+    auto onset = [&](std::size_t i) {
+      Points u = fixed[i];
+      for (std::size_t j : rotor_order)
+        if (j != i) evaluate_velocity(*surfaces[j], surfaces[i]->control_points(), u);
+      return u;
+    };
+    auto solve = [&](std::size_t i, const Points& u, bool count) {
+      surfaces[i]->solve(ss, u, wake_parts[i], solutions[i]);
+      surfaces[i]->release(released);
+      if (count) count_solve(solve_stats[i], solutions[i], n);
+    };
+    using S = CouplingConfig::Surfaces;
+    const int passes = 1 + cfg.coupling.corrections;
+    for (int p = 0; p < passes; ++p) {
+      const bool last = p + 1 == passes;  // the solve statistics count each surface once per sub-step
+      if (cfg.coupling.surfaces == S::kJacobi) {
+        std::vector<Points> onsets(ns);
+        for (std::size_t i = 0; i < ns; ++i) onsets[i] = onset(i);
+        for (std::size_t i : rotor_order) solve(i, onsets[i], last);
+        continue;
+      }
+      for (std::size_t i : rotor_order) solve(i, onset(i), last && cfg.coupling.surfaces == S::kGaussSeidel);
+      if (cfg.coupling.surfaces == S::kSymmetricGaussSeidel)
+        for (auto it = rotor_order.rbegin(); it != rotor_order.rend(); ++it) solve(*it, onset(*it), last);
+    }
+  }
+
   void step(long n, std::ofstream& csv) {
     const double dt = cfg.time.dt;
     Step st{n, (n + 1) * dt, dt};
@@ -289,16 +329,7 @@ struct Simulation::Impl {
         surfaces[i]->set_kinematics(ss, rotor_state(i, ss.time));
         surfaces[i]->release(released);
       }
-      // Jacobi: every surface's onset from the same state (the others' previous sub-step), so the
-      // result does not depend on the order of the rotors in the YAML.
-      std::vector<Points> onsets(surfaces.size()), wake_parts(surfaces.size());
-      for (std::size_t i = 0; i < surfaces.size(); ++i)
-        onsets[i] = onset_at(surfaces[i]->control_points(), surfaces[i].get(), &wake_parts[i]);
-      for (std::size_t i : rotor_order) {
-        surfaces[i]->solve(ss, onsets[i], wake_parts[i], solutions[i]);
-        surfaces[i]->release(released);
-        count_solve(solve_stats[i], solutions[i], n);
-      }
+      solve_surfaces(ss, n, released);
     }
     double t1 = now();
     t_blades += t1 - t0;
