@@ -77,6 +77,7 @@ rotorlab_add_test(kernel_test SOURCES
   src/output/json_writer_test.cpp
   src/output/output_writer_test.cpp
   src/output/vtk_xml_test.cpp
+  src/output/state_test.cpp
   ${ROTORLAB_KERNEL_TESTS}
   LIBS yaml-cpp::yaml-cpp)
 if(TARGET kernel_test)

@@ -34,6 +34,9 @@ class BladeElement final : public rotorlab::LiftingSurface {
   void set_kinematics(const rotorlab::SubStep& s, const rotorlab::RotorState& state) override;
   const rotorlab::Points& control_points() const override { return points_; }
   void solve(const rotorlab::SubStep& s, rotorlab::PointsIn onset, rotorlab::BladeSolution& out) override;
+  /// Strip theory keeps nothing from one sub-step to the next (set_kinematics sets the pose).
+  void save_state(rotorlab::StateWriter&) const override {}
+  void load_state(rotorlab::StateReader&) override {}
 
  private:
   enum class TipLoss { None, Factor, Prandtl };

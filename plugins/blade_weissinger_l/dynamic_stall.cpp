@@ -40,6 +40,20 @@ void GormontStall::commit(const Eigen::VectorXd& alpha, double time) {
   time_prev_ = time;
 }
 
+void GormontStall::save_state(StateWriter& out) const {
+  out.put("alpha_prev", alpha_prev_);
+  out.put("time_prev", time_prev_);
+  out.put("dt", dt_);
+  out.put("has_prev", has_prev_);
+}
+
+void GormontStall::load_state(StateReader& in) {
+  in.get("alpha_prev", alpha_prev_);
+  in.get("time_prev", time_prev_);
+  in.get("dt", dt_);
+  in.get("has_prev", has_prev_);
+}
+
 double zero_lift_angle(const AirfoilTable& t, double mach) {
   double a = deg2rad(-10.0), b = deg2rad(10.0);
   double fa = t.at(a, mach).cl, fb = t.at(b, mach).cl;

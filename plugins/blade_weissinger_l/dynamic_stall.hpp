@@ -15,6 +15,7 @@
 // committed α of the previous sub-step.
 #pragma once
 #include <rotorlab/airfoil.hpp>
+#include <rotorlab/state.hpp>
 
 #include <Eigen/Core>
 #include <functional>
@@ -32,6 +33,9 @@ class GormontStall {
                          const Static& table) const;
   /// Stores the converged α of all panels at time t [s] (for α̇ at the next step).
   void commit(const Eigen::VectorXd& alpha, double time);
+  /// Checkpoint: the committed α, its time and step.
+  void save_state(StateWriter& out) const;
+  void load_state(StateReader& in);
 
  private:
   bool enabled_ = false;

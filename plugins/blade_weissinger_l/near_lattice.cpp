@@ -352,4 +352,61 @@ void NearLattice::release(VortexElements& out) {
   released_.clear();
 }
 
+template <class A, class S>
+void NearLattice::state_io(A& a, S& s) {
+  auto& p = s.pose_;
+  io(a, "pose.strips", p.strips);
+  io(a, "pose.panels", p.panels);
+  io(a, "pose.bound", p.bound);
+  io(a, "pose.trailing", p.trailing);
+  io(a, "pose.colloc", p.colloc);
+  io(a, "pose.chord_dir", p.chord_dir);
+  io(a, "pose.normal", p.normal);
+  io(a, "pose.motion", p.motion);
+  io(a, "pose.chord", p.chord);
+  io(a, "pose.width", p.width);
+  io(a, "sigma", s.sigma_);
+  io_sequence(a, "lines", s.lines_);
+  io_sequence(a, "velocities", s.vel_);
+  io_sequence(a, "strengths", s.hist_);
+  io(a, "node_onset", s.node_onset_);
+  io(a, "decambering", s.delta_);
+  auto& t = s.st_;
+  io(a, "section.gamma", t.gamma);
+  io(a, "section.alpha", t.alpha);
+  io(a, "section.mach", t.mach);
+  io(a, "section.speed", t.speed);
+  io(a, "section.cl", t.cl);
+  io(a, "section.cd", t.cd);
+  io(a, "section.cm", t.cm);
+  io(a, "section.force", t.force);
+  io(a, "section.air", t.air);
+  io(a, "section.iterations", t.iterations);
+  io(a, "section.residual", t.residual);
+  io(a, "section.converged", t.converged);
+  auto& g = s.all_;
+  io_sequence(a, "segments.a", g.a);
+  io_sequence(a, "segments.b", g.b);
+  io_sequence(a, "segments.g", g.g);
+  io_sequence(a, "segments.origin", g.origin);
+  io_sequence(a, "segments.direction", g.direction);
+  io_sequence(a, "segments.g_inf", g.g_inf);
+  io(a, "segments.core", g.core);
+  io(a, "released.start", s.released_.start);
+  io(a, "released.end", s.released_.end);
+  io(a, "released.gamma", s.released_.gamma);
+  io(a, "released.core", s.released_.core);
+  io(a, "solved", s.solved_);
+}
+
+void NearLattice::save_state(StateWriter& out) const {
+  state_io(out, *this);
+}
+
+void NearLattice::load_state(StateReader& in) {
+  state_io(in, *this);
+  const std::lock_guard<std::mutex> lock(fast_mutex_);
+  fast_.reset();
+}
+
 }  // namespace rotorlab::wl

@@ -49,6 +49,7 @@
 #include <rotorlab/airfoil.hpp>
 #include <rotorlab/biot_savart.hpp>
 #include <rotorlab/fast_summation.hpp>
+#include <rotorlab/state.hpp>
 #include <rotorlab/types.hpp>
 
 #include <deque>
@@ -160,6 +161,10 @@ class NearLattice {
   static constexpr double kFastTolerance = 1e-5;
   int rows_kept() const { return static_cast<int>(lines_.size()); }
   const SegmentSet& segments() const { return all_; }
+  /// Checkpoint: pose, wake rows and their strengths and velocities, the last solve (sections,
+  /// decambering, segments); the fast-summation tree is rebuilt when next needed.
+  void save_state(StateWriter& out) const;
+  void load_state(StateReader& in);
 
  private:
   /// Appends a lattice over consecutive node lines with signed row strengths g[k] (between
@@ -167,6 +172,8 @@ class NearLattice {
   void build(const std::vector<const Points*>& lines, const std::vector<const Eigen::VectorXd*>& g,
              bool lead, Closure end, SegmentSet& out) const;
   void release_oldest();
+  template <class A, class S>
+  static void state_io(A& a, S& s);
 
   LatticeOptions opt_;
   SurfacePose pose_;

@@ -138,17 +138,9 @@ wl::SurfacePose WeissingerL::pose_at(double psi0, const RotorState& state) const
 void WeissingerL::set_kinematics(const SubStep& s, const RotorState& state) {
   const wl::SurfacePose pose = pose_at(state.psi, state);
   if (!lattice_) {
-    wl::LatticeOptions o;
     const double dpsi = rotor_.omega * s.dt;
-    o.rows = dpsi > 0.0 ? std::max(1, static_cast<int>(std::lround(near_wake_ / dpsi))) : 1;
-    o.closure = closure_;
-    const double cmean = 0.5 * (rotor_.chord_root + rotor_.chord_tip);
-    o.core = core_ * cmean;
-    o.max_iterations = max_iterations_;
-    o.tolerance = tolerance_;
-    o.convect = convect_;
-    o.quarter_chord = quarter_chord_;
-    lattice_ = std::make_unique<wl::NearLattice>(o);
+    lattice_ = std::make_unique<wl::NearLattice>(
+        lattice_options(dpsi > 0.0 ? std::max(1, static_cast<int>(std::lround(near_wake_ / dpsi))) : 1));
     // Row 0's far side: where the trailing edge was one sub-step earlier.
     const wl::SurfacePose before = pose_at(state.psi - rotor_.omega * s.dt, state);
     lattice_->set_pose(pose, s.dt, false, before.trailing);
@@ -158,6 +150,41 @@ void WeissingerL::set_kinematics(const SubStep& s, const RotorState& state) {
   const bool new_step = s.time > last_time_ + 1e-12 * std::max(1.0, std::abs(s.time));
   lattice_->set_pose(pose, s.dt, new_step, Points());
   if (new_step) last_time_ = s.time;
+}
+
+wl::LatticeOptions WeissingerL::lattice_options(int rows) const {
+  wl::LatticeOptions o;
+  o.rows = rows;
+  o.closure = closure_;
+  const double cmean = 0.5 * (rotor_.chord_root + rotor_.chord_tip);
+  o.core = core_ * cmean;
+  o.max_iterations = max_iterations_;
+  o.tolerance = tolerance_;
+  o.convect = convect_;
+  o.quarter_chord = quarter_chord_;
+  return o;
+}
+
+// State: the near lattice (made at the first sub-step, with its number of rows), the dynamic-stall
+// history, the time of the last new step and the count of warnings given.
+void WeissingerL::save_state(StateWriter& out) const {
+  out.put("rows", lattice_ ? lattice_->options().rows : 0);
+  if (lattice_) lattice_->save_state(out);
+  stall_.save_state(out);
+  out.put("last_time", last_time_);
+  out.put("warned", warned_);
+}
+
+void WeissingerL::load_state(StateReader& in) {
+  const int rows = in.read<int>("rows");
+  lattice_.reset();
+  if (rows > 0) {
+    lattice_ = std::make_unique<wl::NearLattice>(lattice_options(rows));
+    lattice_->load_state(in);
+  }
+  stall_.load_state(in);
+  in.get("last_time", last_time_);
+  in.get("warned", warned_);
 }
 
 void WeissingerL::solve(const SubStep& s, PointsIn onset, BladeSolution& out) {

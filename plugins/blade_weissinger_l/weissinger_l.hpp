@@ -63,6 +63,8 @@ class WeissingerL final : public rotorlab::LiftingSurface {
   /// call's size and both are parallel inside, so a result must not depend on how the kernel
   /// would split the points over threads (1 and 2 threads gave C_T 1.7e-8 apart in the VTM).
   bool batch_evaluation() const override { return true; }
+  void save_state(rotorlab::StateWriter& out) const override;
+  void load_state(rotorlab::StateReader& in) override;
 
   /// Blade geometry at blade-0 azimuth psi0 (exposed for tests).
   rotorlab::wl::SurfacePose pose_at(double psi0, const rotorlab::RotorState& state) const;
@@ -70,6 +72,7 @@ class WeissingerL final : public rotorlab::LiftingSurface {
   int rows() const { return lattice_ ? lattice_->options().rows : 0; }
 
  private:
+  rotorlab::wl::LatticeOptions lattice_options(int rows) const;
   const rotorlab::Services* services_ = nullptr;
   int panels_ = 20;
   std::string spacing_ = "cosine";

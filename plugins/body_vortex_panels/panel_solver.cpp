@@ -323,4 +323,25 @@ Vec3 PanelSolver::moment(const Vec3& about) const {
   return m;
 }
 
+template <class A, class S>
+void PanelSolver::state_io(A& a, S& s) {
+  io_count(a, "panels", static_cast<std::size_t>(s.size()));
+  io(a, "gamma", s.gamma_);
+  io(a, "gamma_prev", s.gamma_prev_);
+  io(a, "pressure", s.dp_);
+  io(a, "dphi_dt", s.dphi_dt_);
+  io(a, "surface_velocity", s.u_);
+  io(a, "have_prev", s.have_prev_);
+  io(a, "leak", s.leak_);
+  io(a, "edge_gamma", s.edge_gamma_);
+}
+
+void PanelSolver::save_state(StateWriter& out) const { state_io(out, *this); }
+
+void PanelSolver::load_state(StateReader& in) {
+  state_io(in, *this);
+  const std::lock_guard<std::mutex> lock(fast_mutex_);
+  fast_.reset();
+}
+
 }  // namespace rotorlab::panels

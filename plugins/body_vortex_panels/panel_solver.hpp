@@ -46,6 +46,7 @@
 // area mean of ∂φ/∂t zero, which changes no force or moment on a closed body.
 // Loads: F = −Σ_i (p_i − p∞) A_i n_i, M = Σ_i (x_i − x_ref) × F_i.
 #pragma once
+#include <rotorlab/state.hpp>
 #include "panel_mesh.hpp"
 
 #include <Eigen/LU>
@@ -100,10 +101,16 @@ class PanelSolver {
   Vec3 moment(const Vec3& about) const;
   double leak() const { return leak_; }  ///< max |λ_c| [m/s]
   double wake_length() const { return wake_len_; }
+  /// Checkpoint: the strengths (this and the previous solve), pressures and surface velocities;
+  /// the fast-summation tree is rebuilt when next needed.
+  void save_state(StateWriter& out) const;
+  void load_state(StateReader& in);
 
  private:
   struct Edge { int a, b; double delta2; std::vector<std::pair<int, double>> coef; };
   void build_wake();
+  template <class A, class S>
+  static void state_io(A& a, S& s);
   void build_matrix();
   void build_gradient();
   void build_edges();

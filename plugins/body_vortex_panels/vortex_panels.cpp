@@ -384,4 +384,28 @@ void VortexPanels::mark_interior(PointsIn points, std::vector<char>& inside) con
   }
 }
 
+// State: the solver's strengths, the last step's Δt and the C'_p statistics and history.
+template <class A, class S>
+void VortexPanels::state_io(A& a, S& s) {
+  io(a, "last_dt", s.last_dt_);
+  io(a, "sum", s.sum_);
+  io(a, "sum2", s.sum2_);
+  io(a, "samples", s.samples_);
+  io_size(a, "history", s.history_);
+  for (auto& h : s.history_) {
+    io(a, "history.time", h.time);
+    io(a, "history.cpm", h.cpm);
+  }
+}
+
+void VortexPanels::save_state(StateWriter& out) const {
+  solver_->save_state(out);
+  state_io(out, *this);
+}
+
+void VortexPanels::load_state(StateReader& in) {
+  solver_->load_state(in);
+  state_io(in, *this);
+}
+
 }  // namespace rotorlab

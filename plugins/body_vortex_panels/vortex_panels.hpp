@@ -52,6 +52,8 @@ class VortexPanels final : public Body {
   void add_induced_velocity(PointsIn points, PointsOut out) const override;
   /// Inside: winding number of the panel surfaces > ½ (points outside their bounding box skipped).
   void mark_interior(PointsIn points, std::vector<char>& inside) const override;
+  void save_state(StateWriter& out) const override;
+  void load_state(StateReader& in) override;
 
   const panels::PanelSolver& solver() const { return *solver_; }
   /// Top-centreline panels of the first surface, sorted by x.
@@ -68,6 +70,8 @@ class VortexPanels final : public Body {
 
  private:
   void build_mesh(double reference_radius);
+  template <class A, class S>
+  static void state_io(A& a, S& s);
 
   const Services& services_;
   Params params_;

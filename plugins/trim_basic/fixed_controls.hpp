@@ -11,6 +11,8 @@ class FixedControls final : public rotorlab::TrimLaw {
   }
   FixedControls(const rotorlab::Params&, const rotorlab::Services&) {}
   void update(const rotorlab::Step&, const rotorlab::Scene&, rotorlab::ControlSet&) override {}
+  void save_state(rotorlab::StateWriter&) const override {}  // stateless
+  void load_state(rotorlab::StateReader&) override {}
   rotorlab::TrimStatus status() const override {
     rotorlab::TrimStatus s;
     s.converged = true;  // nothing to converge

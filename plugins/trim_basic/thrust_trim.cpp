@@ -111,3 +111,17 @@ TrimStatus ThrustTrim::status() const {
   s.converged = !window_.empty() && s.residual <= tol_;
   return s;
 }
+
+// State: the steps per revolution (set at the first update) and the convergence window.
+template <class A, class S>
+void ThrustTrim::state_io(A& a, S& s) {
+  io(a, "steps_per_rev", s.steps_per_rev_);
+  io_size(a, "window", s.window_);
+  for (auto& [ct, cmz] : s.window_) {
+    io(a, "window.ct", ct);
+    io(a, "window.cmz", cmz);
+  }
+}
+
+void ThrustTrim::save_state(StateWriter& out) const { state_io(out, *this); }
+void ThrustTrim::load_state(StateReader& in) { state_io(in, *this); }

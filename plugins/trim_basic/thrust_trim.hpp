@@ -27,8 +27,12 @@ class ThrustTrim final : public rotorlab::TrimLaw {
   void initialize(const rotorlab::Scene& scene, const rotorlab::ControlSet& controls) override;
   void update(const rotorlab::Step& step, const rotorlab::Scene& scene, rotorlab::ControlSet& controls) override;
   rotorlab::TrimStatus status() const override;
+  void save_state(rotorlab::StateWriter& out) const override;
+  void load_state(rotorlab::StateReader& in) override;
 
  private:
+  template <class A, class S>
+  static void state_io(A& a, S& s);
   double target_, tau_revs_, tol_, lift_slope_;
   std::vector<std::string> names_;
   bool torque_ = true;

@@ -211,3 +211,24 @@ TrimStatus DynamicTrim::status() const {
                 s.residual <= tol_;
   return s;
 }
+
+// State: J and K (estimated or given), the estimate's phase and accumulators, the last targets
+// and the convergence window; targets and control indices come from initialize.
+template <class A, class S>
+void DynamicTrim::state_io(A& a, S& s) {
+  io(a, "sensitivity", s.sens_);
+  io(a, "gain", s.gain_);
+  io(a, "steps_per_rev", s.steps_per_rev_);
+  io(a, "t_rev", s.t_rev_);
+  io(a, "phase", s.phase_);
+  io(a, "phase_step", s.phase_step_);
+  io(a, "acc", s.acc_);
+  io(a, "base", s.base_);
+  io(a, "theta_start", s.theta_start_);
+  io(a, "last", s.last_);
+  io(a, "n_acc", s.n_acc_);
+  io_sequence(a, "window", s.window_);
+}
+
+void DynamicTrim::save_state(StateWriter& out) const { state_io(out, *this); }
+void DynamicTrim::load_state(StateReader& in) { state_io(in, *this); }

@@ -45,6 +45,8 @@ class DynamicTrim final : public rotorlab::TrimLaw {
   void initialize(const rotorlab::Scene& scene, const rotorlab::ControlSet& controls) override;
   void update(const rotorlab::Step& step, const rotorlab::Scene& scene, rotorlab::ControlSet& controls) override;
   rotorlab::TrimStatus status() const override;
+  void save_state(rotorlab::StateWriter& out) const override;
+  void load_state(rotorlab::StateReader& in) override;
 
   /// Sensitivity J = ∂C/∂θ (targets × controls, per rad): given, estimated, or empty until known.
   const Eigen::MatrixXd& sensitivity() const { return sens_; }
@@ -55,6 +57,8 @@ class DynamicTrim final : public rotorlab::TrimLaw {
  private:
   void finish_estimate(rotorlab::ControlSet& controls);
   Eigen::VectorXd measure(const rotorlab::Scene& scene) const;
+  template <class A, class S>
+  static void state_io(A& a, S& s);
 
   const rotorlab::Services& services_;
   rotorlab::Params loc_;  // for errors pointing at the YAML

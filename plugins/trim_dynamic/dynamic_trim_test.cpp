@@ -159,3 +159,30 @@ TEST(DynamicTrim, UnknownTargetComponentIsAConfigErrorWithTheComponents) {
     EXPECT_NE(std::string(e.what()).find("no component named 'fuselage'"), std::string::npos) << e.what();
   }
 }
+
+// Checkpoint: a law restored in the middle of its finite-difference estimate (1.5 revolutions in)
+// continues bitwise as the original: the same controls after 8 more revolutions, through the end of
+// the estimate and the Newton jump into the dynamic phase, with the same status.
+TEST(DynamicTrim, RestoredStateContinuesBitwise) {
+  NullServices s;
+  LinearPlant p;
+  p.ripple = 1e-4;
+  DynamicTrim a(params(p), s);
+  a.initialize(p.scene, p.controls);
+  p.run(a, LinearPlant::kStepsPerRev * 3 / 2);
+  ASSERT_TRUE(a.estimating());
+  StateWriter w;
+  a.save_state(w);
+  LinearPlant q = p;
+  DynamicTrim b(params(q), s);
+  b.initialize(q.scene, q.controls);
+  StateReader in(w.bytes(), "state");
+  b.load_state(in);
+  EXPECT_TRUE(in.at_end());
+  p.run(a, LinearPlant::kStepsPerRev * 8);
+  q.run(b, LinearPlant::kStepsPerRev * 8);
+  EXPECT_FALSE(b.estimating());
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(p.controls.values(k), q.controls.values(k)) << k;
+  EXPECT_EQ(a.status().residual, b.status().residual);
+  EXPECT_EQ(a.status().converged, b.status().converged);
+}

@@ -291,6 +291,10 @@ void PrescribedWake::build_filaments(const Scene& scene, double t_ref) {
       }
     }
   }
+  build_sources();
+}
+
+void PrescribedWake::build_sources() {
   // segments for the Biot–Savart sum
   long total = 0;
   for (const auto& f : filaments_) total += f.gamma.size();
@@ -317,6 +321,50 @@ void PrescribedWake::build_filaments(const Scene& scene, double t_ref) {
     o.tolerance = fast_tolerance_;
     fast_ = std::make_unique<FastBiotSavart>(sources_, o);
   }
+}
+
+// State: each rotor's relaxed thrust, inflow and strength history, and the filaments (their
+// geometry follows the history and the scene of the step that built them); the Biot–Savart
+// sources and the fast-summation tree are rebuilt from the filaments.
+template <class A, class S>
+void PrescribedWake::state_io(A& a, S& s) {
+  io_count(a, "rotors", s.rotors_.size());
+  for (auto& w : s.rotors_) {
+    a.begin("rotor");
+    io(a, "ct", w.ct);
+    io(a, "lambda_i", w.lambda_i);
+    io(a, "have_ct", w.have_ct);
+    io(a, "hover", w.hover);
+    io_sequence(a, "slot_r", w.slot_r);
+    io_sequence(a, "slot_kind", w.slot_kind);
+    io_size(a, "history", w.history);
+    for (auto& h : w.history) {
+      io(a, "history.time", h.time);
+      io_sequence(a, "history.gamma", h.gamma);
+    }
+    a.end();
+  }
+  io_size(a, "filaments", s.filaments_);
+  for (auto& f : s.filaments_) {
+    a.begin("filament");
+    io(a, "rotor", f.rotor);
+    io(a, "blade", f.blade);
+    io(a, "root", f.root);
+    io(a, "points", f.points);
+    io(a, "age", f.age);
+    io(a, "gamma", f.gamma);
+    io(a, "core", f.core);
+    a.end();
+  }
+}
+
+void PrescribedWake::save_state(StateWriter& out) const {
+  state_io(out, *this);
+}
+
+void PrescribedWake::load_state(StateReader& in) {
+  state_io(in, *this);
+  build_sources();
 }
 
 void PrescribedWake::add_induced_velocity(PointsIn points, PointsOut out) const {

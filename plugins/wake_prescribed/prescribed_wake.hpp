@@ -64,6 +64,8 @@ class PrescribedWake final : public rotorlab::WakeModel {
   /// The filaments as polylines: point data gamma (segment starting at the node), core, age_deg;
   /// cell data rotor, blade, tip (1 tip, 0 root vortex).
   bool snapshot(const rotorlab::Scene& scene, rotorlab::VtkDataset& out) const override;
+  void save_state(rotorlab::StateWriter& out) const override;
+  void load_state(rotorlab::StateReader& in) override;
 
   /// One filament polyline (exposed for tests and output).
   struct Filament {
@@ -98,6 +100,9 @@ class PrescribedWake final : public rotorlab::WakeModel {
   };
   double strength_at(const RotorWake& w, int slot, double time) const;
   void build_filaments(const rotorlab::Scene& scene, double t_ref);
+  void build_sources();  ///< sources_ and fast_ (caches) from filaments_
+  template <class A, class S>
+  static void state_io(A& a, S& s);
 
   const rotorlab::Services* services_ = nullptr;
   rotorlab::Params params_;  ///< for cross-checks against the rotors in initialize

@@ -110,3 +110,17 @@ void UniformInflow::add_induced_velocity(PointsIn points, PointsOut out) const {
     }
   }
 }
+
+// State: each disk's inflow ratio and the residual and relaxation of its last step.
+template <class A, class S>
+void UniformInflow::state_io(A& a, S& s) {
+  io_count(a, "disks", s.disks_.size());
+  for (auto& d : s.disks_) {
+    io(a, "lambda_i", d.lambda_i);
+    io(a, "residual", d.residual);
+    io(a, "omega", d.omega);
+  }
+}
+
+void UniformInflow::save_state(StateWriter& out) const { state_io(out, *this); }
+void UniformInflow::load_state(StateReader& in) { state_io(in, *this); }

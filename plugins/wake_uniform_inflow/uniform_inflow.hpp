@@ -35,6 +35,8 @@ class UniformInflow final : public rotorlab::WakeModel {
   void advance(const rotorlab::Step& step, const rotorlab::Scene& scene,
                const rotorlab::VortexElements& released) override;
   void add_induced_velocity(rotorlab::PointsIn points, rotorlab::PointsOut out) const override;
+  void save_state(rotorlab::StateWriter& out) const override;
+  void load_state(rotorlab::StateReader& in) override;
 
   /// Current induced inflow ratio λ_i of rotor i (before κ).
   double inflow_ratio(std::size_t i) const { return disks_[i].lambda_i; }
@@ -48,6 +50,8 @@ class UniformInflow final : public rotorlab::WakeModel {
     double residual = 0;  ///< target − λ of the previous step
     double omega = 0;     ///< relaxation of the previous step (0: none yet)
   };
+  template <class A, class S>
+  static void state_io(A& a, S& s);
   std::vector<Disk> disks_;
   bool combined_ = true;
   double kappa_ = 1.0, relaxation_ = 0.5, axial_extent_ = 0.5, radial_extent_ = 1.05;

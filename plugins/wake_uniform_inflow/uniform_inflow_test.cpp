@@ -140,3 +140,35 @@ TEST(UniformInflow, RelaxationApproachesTheTargetGeometrically) {
   for (int i = 0; i < 3; ++i) w.advance(Step{}, r.scene, VortexElements{});
   EXPECT_NEAR(w.inflow_ratio(0), (1 - 0.125) * std::sqrt(0.004), 1e-12);  // 1 − (1−ω)³
 }
+
+// Checkpoint: a wake restored from the state of one that took three steps continues bitwise as
+// the original (λ after a fourth step), and a state of another rotor count is refused.
+TEST(UniformInflow, RestoredStateContinuesBitwise) {
+  NullServices s;
+  OneRotor r(0.006);
+  UniformInflow a(params(0.5), s), b(params(0.5), s);
+  a.initialize(r.scene);
+  b.initialize(r.scene);
+  for (int k = 0; k < 3; ++k) a.advance(Step{}, r.scene, VortexElements{});
+  StateWriter w;
+  a.save_state(w);
+  StateReader in(w.bytes(), "state");
+  b.load_state(in);
+  EXPECT_TRUE(in.at_end());
+  a.advance(Step{}, r.scene, VortexElements{});
+  b.advance(Step{}, r.scene, VortexElements{});
+  EXPECT_EQ(a.inflow_ratio(0), b.inflow_ratio(0));
+  EXPECT_NE(a.inflow_ratio(0), 0.0);
+  OneRotor two(0.006);
+  two.scene.rotors.resize(2);
+  two.scene.rotors[1] = two.scene.rotors[0];
+  UniformInflow c(params(0.5), s);
+  c.initialize(two.scene);
+  StateReader in2(w.bytes(), "state");
+  try {
+    c.load_state(in2);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "state: 'disks' is 1 in the checkpoint, 2 in this case");
+  }
+}

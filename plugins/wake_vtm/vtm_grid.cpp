@@ -258,4 +258,65 @@ double Grid::sweep(int d, double dt, Limiter lim) {
   return cmax;
 }
 
+void Grid::save_state(StateWriter& out) const {
+  const auto n = static_cast<Eigen::Index>(blocks_.size());
+  Eigen::MatrixXi coords(3, n), flags(2, n);
+  Eigen::MatrixXd w(3 * kB3, n), u(3 * kB3, n);
+  Eigen::VectorXd wmax(n);
+  Eigen::Matrix<std::int8_t, kB3, Eigen::Dynamic> own(kB3, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Block& b = blocks_[static_cast<std::size_t>(k)];
+    for (int d = 0; d < 3; ++d) {
+      coords(d, k) = b.b[d];
+      for (int c = 0; c < kB3; ++c) {
+        w(d * kB3 + c, k) = b.w[d][c];
+        u(d * kB3 + c, k) = b.u[d][c];
+      }
+    }
+    flags(0, k) = b.quiet;
+    flags(1, k) = b.all_owned;
+    wmax(k) = b.wmax;
+    for (int c = 0; c < kB3; ++c) own(c, k) = b.own[c];
+  }
+  out.put("h", h_);
+  out.put("blocks", coords);
+  out.put("vorticity", w);
+  out.put("velocity", u);
+  out.put("quiet_owned", flags);
+  out.put("wmax", wmax);
+  out.put("class", own);
+}
+
+void Grid::load_state(StateReader& in) {
+  if (in.read<double>("h") != h_) in.fail("the grid spacing differs from the case's");
+  const auto coords = in.read<Eigen::MatrixXi>("blocks");
+  const auto w = in.read<Eigen::MatrixXd>("vorticity");
+  const auto u = in.read<Eigen::MatrixXd>("velocity");
+  const auto flags = in.read<Eigen::MatrixXi>("quiet_owned");
+  const auto wmax = in.read<Eigen::VectorXd>("wmax");
+  const auto own = in.read<Eigen::Matrix<std::int8_t, kB3, Eigen::Dynamic>>("class");
+  const Eigen::Index n = coords.cols();
+  if (coords.rows() != 3 || w.rows() != 3 * kB3 || u.rows() != 3 * kB3 || flags.rows() != 2 || w.cols() != n ||
+      u.cols() != n || flags.cols() != n || wmax.size() != n || own.cols() != n)
+    in.fail("the grid's block arrays differ in shape");
+  blocks_.assign(static_cast<std::size_t>(n), Block{});
+  index_.clear();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Block& b = blocks_[static_cast<std::size_t>(k)];
+    for (int d = 0; d < 3; ++d) {
+      b.b[d] = coords(d, k);
+      for (int c = 0; c < kB3; ++c) {
+        b.w[d][c] = w(d * kB3 + c, k);
+        b.u[d][c] = u(d * kB3 + c, k);
+      }
+    }
+    b.quiet = flags(0, k);
+    b.all_owned = flags(1, k) != 0;
+    b.wmax = wmax(k);
+    for (int c = 0; c < kB3; ++c) b.own[c] = own(c, k);
+    index_[key(b)] = static_cast<int>(k);
+  }
+  link();
+}
+
 }  // namespace rotorlab::vtm

@@ -30,6 +30,7 @@
 // cells this level does not own is moved to the owner by the wake after every transport step, and
 // vorticity in a cell whose centre is inside a body (kInterior) is removed.
 #pragma once
+#include <rotorlab/state.hpp>
 #include <rotorlab/types.hpp>
 
 #include <array>
@@ -101,6 +102,10 @@ class Grid {
   double sweep(int d, double dt, Limiter lim);
   /// Largest |u_d| over all cells and axes [m/s].
   double max_speed() const;
+  /// Checkpoint: every block (coordinates, ω, velocity, cell classes, activity); the index and
+  /// the neighbour links are rebuilt on loading.
+  void save_state(StateWriter& out) const;
+  void load_state(StateReader& in);
   /// Hash key of block coordinates (21 bits each, biased by 2^20).
   static std::uint64_t key(int x, int y, int z) {
     const auto o = [](int v) { return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1FFFFF; };

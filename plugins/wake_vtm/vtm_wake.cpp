@@ -608,3 +608,38 @@ void VorticityTransportWake::diagnostics(WakeDiagnostics& out) const {
   out.emplace_back("time_sweeps_s", time_sweep_);
   out.emplace_back("time_adapt_transfer_s", time_adapt_);
 }
+
+// State: every level's cells and sub-cycles, and the vorticity deleted, clipped and flushed so
+// far (with the counters and timers of the diagnostics); the cells' fast summation is rebuilt
+// from ω when next needed, the external velocity at the cells is evaluated afresh each step.
+template <class A, class S>
+void VorticityTransportWake::state_io(A& a, S& s) {
+  io_count(a, "levels", s.levels_.size());
+  for (auto& lv : s.levels_) {
+    a.begin("level");
+    io(a, "subcycles", lv.subcycles);
+    a.end();
+  }
+  io(a, "deleted", s.deleted_);
+  io(a, "clipped", s.clipped_);
+  io(a, "clipped_abs", s.clipped_abs_);
+  io(a, "flushed_abs", s.flushed_abs_);
+  io(a, "time_external", s.time_external_);
+  io(a, "time_own", s.time_own_);
+  io(a, "time_sweep", s.time_sweep_);
+  io(a, "time_adapt", s.time_adapt_);
+  io(a, "sweeps", s.sweeps_);
+  io(a, "last_subcycles", s.last_subcycles_);
+  io(a, "split_sweeps", s.split_sweeps_);
+}
+
+void VorticityTransportWake::save_state(StateWriter& out) const {
+  state_io(out, *this);
+  for (const Level& lv : levels_) lv.grid->save_state(out);
+}
+
+void VorticityTransportWake::load_state(StateReader& in) {
+  state_io(in, *this);
+  for (Level& lv : levels_) lv.grid->load_state(in);
+  invalidate();
+}

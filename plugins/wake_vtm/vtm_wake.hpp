@@ -67,6 +67,8 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   bool snapshot(const rotorlab::Scene& scene, rotorlab::VtkDataset& out) const override;
   /// Levels, cell sizes and counts per level, Σ ω h³ kept, deleted far away and removed in bodies.
   void diagnostics(rotorlab::WakeDiagnostics& out) const override;
+  void save_state(rotorlab::StateWriter& out) const override;
+  void load_state(rotorlab::StateReader& in) override;
 
   // For tests and diagnostics. grid() is the finest level.
   rotorlab::vtm::Grid& grid(int level = 0) {  // may change the cells: the velocity source is rebuilt
@@ -132,6 +134,8 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   mutable bool fmm_current_ = false;
   mutable std::mutex fmm_mutex_;
   void ensure_source() const;
+  template <class A, class S>
+  static void state_io(A& a, S& s);
   rotorlab::Vec3 deleted_ = rotorlab::Vec3::Zero(), clipped_ = rotorlab::Vec3::Zero();
   double clipped_abs_ = 0.0, flushed_abs_ = 0.0, flush_ = 1e-8;
   rotorlab::InteriorTest interior_;  // the scene's body interior test (empty without bodies)

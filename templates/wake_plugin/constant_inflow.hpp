@@ -18,6 +18,9 @@ class ConstantInflow final : public rotorlab::WakeModel {
   ConstantInflow(const rotorlab::Params& p, const rotorlab::Services&) : v_(p.get<rotorlab::Vec3>("velocity")) {}
   void initialize(const rotorlab::Scene&) override {}
   void advance(const rotorlab::Step&, const rotorlab::Scene&, const rotorlab::VortexElements&) override {}
+  // Checkpoint and restart: the state a restart needs (none here: v_ comes from the parameters).
+  void save_state(rotorlab::StateWriter&) const override {}
+  void load_state(rotorlab::StateReader&) override {}
   void add_induced_velocity(rotorlab::PointsIn, rotorlab::PointsOut out) const override {
     out.colwise() += v_;  // ADD into out; const and thread-safe
   }

@@ -5,6 +5,7 @@
 // edge) and, as a VelocitySource, induces velocity on everything else.
 #pragma once
 #include <rotorlab/conventions.hpp>
+#include <rotorlab/state.hpp>
 #include <rotorlab/types.hpp>
 #include <rotorlab/velocity_source.hpp>
 #include <rotorlab/vtk_xml.hpp>
@@ -43,6 +44,12 @@ class ROTORLAB_VISIBLE Body : public VelocitySource {
   /// Sets inside[i] = 1 for each point (3×N, global [m]) inside the body's closed surfaces and leaves
   /// the other entries alone (a wake keeps its vorticity out of there). Default: no interior.
   virtual void mark_interior(PointsIn points, std::vector<char>& inside) const {}
+  /// Checkpoint and restart (rotorlab/state.hpp, docs/design.md §Checkpoint and restart): writes
+  /// every value a restart needs to continue bitwise identically (strengths and their history, statistics), after a
+  /// wake step; caches are not written but rebuilt from the state. load_state reads the same entries
+  /// back into an object built and initialized from the same case (it replaces what initialize set).
+  virtual void save_state(StateWriter& out) const = 0;
+  virtual void load_state(StateReader& in) = 0;
 };
 
 }  // namespace rotorlab

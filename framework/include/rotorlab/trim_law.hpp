@@ -7,6 +7,7 @@
 // judged on averages over whole revolutions, and whether it has converged.
 #pragma once
 #include <rotorlab/scene.hpp>
+#include <rotorlab/state.hpp>
 #include <rotorlab/types.hpp>
 
 #include <string>
@@ -42,6 +43,12 @@ class ROTORLAB_VISIBLE TrimLaw {
   /// Updates `controls` after `step` from the loads in `scene`.
   virtual void update(const Step& step, const Scene& scene, ControlSet& controls) = 0;
   virtual TrimStatus status() const = 0;
+  /// Checkpoint and restart (rotorlab/state.hpp, docs/design.md §Checkpoint and restart): writes
+  /// every value a restart needs to continue bitwise identically (integrators, averaging windows), after a
+  /// wake step; caches are not written but rebuilt from the state. load_state reads the same entries
+  /// back into an object built and initialized from the same case (it replaces what initialize set).
+  virtual void save_state(StateWriter& out) const = 0;
+  virtual void load_state(StateReader& in) = 0;
 };
 
 }  // namespace rotorlab

@@ -89,6 +89,8 @@ class ROTORLAB_API VtkSeries {
   /// Adds a snapshot at simulation time `time` [s]; `file` is relative to the .pvd file.
   void add(double time, const std::string& file);
   std::size_t size() const { return entries_.size(); }
+  /// The snapshots so far: (time [s], file).
+  const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
   /// The text of the .pvd file.
   std::string xml() const;
 

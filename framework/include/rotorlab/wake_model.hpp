@@ -7,6 +7,7 @@
 // probes. Models that do not transport vorticity (uniform inflow) ignore the released elements.
 #pragma once
 #include <rotorlab/scene.hpp>
+#include <rotorlab/state.hpp>
 #include <rotorlab/types.hpp>
 #include <rotorlab/velocity_source.hpp>
 #include <rotorlab/vtk_xml.hpp>
@@ -55,6 +56,12 @@ class ROTORLAB_VISIBLE WakeModel : public VelocitySource {
   virtual bool snapshot(const Scene& scene, VtkDataset& out) const { return false; }
   /// Appends the wake's diagnostics (see WakeDiagnostics); called at the end.
   virtual void diagnostics(WakeDiagnostics& out) const {}
+  /// Checkpoint and restart (rotorlab/state.hpp, docs/design.md §Checkpoint and restart): writes
+  /// every value a restart needs to continue bitwise identically (filaments, cells, inflow and relaxation history), after a
+  /// wake step; caches are not written but rebuilt from the state. load_state reads the same entries
+  /// back into an object built and initialized from the same case (it replaces what initialize set).
+  virtual void save_state(StateWriter& out) const = 0;
+  virtual void load_state(StateReader& in) = 0;
 };
 
 }  // namespace rotorlab

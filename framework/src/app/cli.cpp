@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <dlfcn.h>
 #include <omp.h>
 #include <unistd.h>
 
@@ -29,7 +30,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <map>
 #include <mutex>
 
@@ -42,7 +45,8 @@ const char* kUsage =
     "usage: rotorlab <command> [options]\n"
     "commands:\n"
     "  run CASE -o DIR [--set path=value]... [--unset path]... [--quick] [--quiet] [--force]\n"
-    "                                                               run a case\n"
+    "      [--checkpoint-every N]                                   run a case\n"
+    "  run --restart DIR [--quiet]                                  continue a run from its checkpoint\n"
     "  check CASE [--set path=value]... [--unset path]... [--quick] validate a case, run nothing\n"
     "  study STUDY -o DIR [-j N] [--quick] [--quiet] [--force]      run variants and write a report\n"
     "  sweep SWEEP -o DIR [-j N] [--quick] [--force] [--quiet]      one case at many points, one table\n"
@@ -106,12 +110,22 @@ std::string parse_case_args(const std::vector<std::string>& a, std::size_t i, Ca
   if (need_out) {
     app.add_flag("--quiet", c.quiet);
     app.add_flag("--force", c.force);
+    app.add_option("--checkpoint-every", c.checkpoint_every)->expected(1)->check(CLI::PositiveNumber);
+    app.add_option("--restart", c.restart)->expected(1);
   }
-  const std::string err = parse_cli(app, a, i,
-                                    need_out ? "-o, --set, --unset, --quick, --quiet, --force, --help"
-                                             : "--set, --unset, --quick, --help");
+  std::string err = parse_cli(app, a, i,
+                              need_out ? "-o, --set, --unset, --quick, --quiet, --force, --checkpoint-every, "
+                                         "--restart, --help"
+                                       : "--set, --unset, --quick, --help");
+  if (err.rfind("--checkpoint-every", 0) == 0) err = "--checkpoint-every needs a positive whole number of revolutions";
   if (!err.empty()) return err;
   if (positional.size() > 1) return "unexpected argument '" + positional[1] + "'";
+  if (!c.restart.empty()) {
+    if (!positional.empty() || !c.out.empty() || !c.sets.empty() || !c.unsets.empty() || c.quick || c.force)
+      return "--restart DIR continues the run in DIR with the case of its checkpoint: give no CASE, -o, --set, "
+             "--unset, --quick or --force";
+    return "";
+  }
   if (!positional.empty()) c.file = positional[0];
   if (c.file.empty()) return "missing CASE file";
   if (need_out && c.out.empty()) return "missing -o DIR";
@@ -152,7 +166,8 @@ void rebase_paths(ConfigNode& n) {
 }
 
 const std::vector<std::string>& run_output_entries() {
-  static const std::vector<std::string> e{"summary.json", "loads.csv", "config.yaml", "blade", "wake", "body", "vtk"};
+  static const std::vector<std::string> e{"summary.json", "loads.csv", "config.yaml", "blade", "wake", "body", "vtk",
+                                          "checkpoint", "checkpoint.tmp", "checkpoint.old"};
   return e;
 }
 
@@ -239,10 +254,168 @@ CaseConfig prepare_case(const CaseArgs& a, PluginHost& host, const Services& ser
 
 namespace {
 
+// FNV-1a (64 bit) of a file's bytes, with its size: "<size> <hash>".
+std::string file_digest(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return "unreadable";
+  std::uint64_t h = 1469598103934665603ull, n = 0;
+  char buf[1 << 16];
+  while (f.read(buf, sizeof buf) || f.gcount() > 0) {
+    for (std::streamsize k = 0; k < f.gcount(); ++k) h = (h ^ static_cast<unsigned char>(buf[k])) * 1099511628211ull;
+    n += static_cast<std::uint64_t>(f.gcount());
+  }
+  char out[64];
+  std::snprintf(out, sizeof out, "%llu %016llx", static_cast<unsigned long long>(n), static_cast<unsigned long long>(h));
+  return out;
+}
+
+// What a checkpoint's state depends on besides the case: the kernel's and the case's plugin
+// libraries (path, size, hash), the version, plugin ABI and build fingerprint. A restart
+// compares it line by line and refuses another build or plugin set.
+std::string build_manifest(const CaseConfig& cfg) {
+  std::string m = std::string("rotorlab ") + ROTORLAB_VERSION_STRING + "\nplugin_abi " +
+                  std::to_string(kPluginAbiVersion) + "\nbuild " + ROTORLAB_BUILD_FINGERPRINT + "\n";
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&find_checkpoint), &info) && info.dli_fname)
+    m += std::string("kernel ") + info.dli_fname + " " + file_digest(info.dli_fname) + "\n";
+  std::vector<const TypeEntry*> used;
+  if (cfg.has_wake) used.push_back(cfg.wake.entry);
+  for (const auto& r : cfg.rotors) used.push_back(r.blade.entry);
+  for (const auto& b : cfg.bodies) used.push_back(b.entry);
+  if (cfg.trim.entry) used.push_back(cfg.trim.entry);
+  std::vector<const TypeEntry*> listed;
+  for (const TypeEntry* e : used) {
+    if (std::find(listed.begin(), listed.end(), e) != listed.end()) continue;
+    listed.push_back(e);
+    m += e->kind + " " + e->type + " " + e->plugin + " " + e->version + " " +
+         (e->library.empty() ? "built-in" : e->library + " " + file_digest(e->library)) + "\n";
+  }
+  return m;
+}
+
+// Turns --checkpoint-every N (revolutions) into RunOptions; "" or the reason it cannot.
+std::string checkpoint_options(const CaseConfig& cfg, long every_revs, bool quick, const std::string& case_file,
+                               RunOptions& o) {
+  if (every_revs <= 0) return "";
+  if (cfg.reference_rotor < 0 || cfg.time.steps_per_rev <= 0)
+    return "--checkpoint-every counts revolutions of the reference rotor, and this case has none";
+  o.checkpoint_every_steps = every_revs * cfg.time.steps_per_rev;
+  ConfigNode composed = cfg.root;
+  rebase_paths(composed);
+  o.checkpoint_files = {{"case.yaml", "# composed case " + case_file + " (as config.yaml)\n" + composed.to_yaml()},
+                        {"manifest.txt", build_manifest(cfg)},
+                        {"run.txt", "quick " + std::to_string(quick ? 1 : 0) + "\ncheckpoint_every_revs " +
+                                        std::to_string(every_revs) + "\ncase " + case_file + "\n"}};
+  return "";
+}
+
+// Runs `sim` and writes DIR/summary.json (also for a failed run, then rethrows).
+int run_and_summarize(Simulation& sim, const CaseConfig& cfg, PluginHost& host, const std::string& out, bool quiet,
+                      const RunProvenance& prov) {
+  RunResult result;
+  try {
+    result = sim.run();
+  } catch (const std::exception& e) {
+    result.steps = sim.completed_steps();
+    try {
+      write_summary(out, cfg, host, result, "failed", e.what(), prov);
+    } catch (const std::exception& w) {  // e.g. the disk that failed the run is full: report both
+      throw Error(std::string(e.what()) + ", and the failed run's summary could not be written: " + w.what());
+    }
+    throw;  // reported by cli_main (exit 1)
+  }
+  write_summary(out, cfg, host, result, result.status, "", prov);
+  if (!result.status_reasons.empty()) std::fprintf(stderr, "[rotorlab] status %s:\n", result.status.c_str());
+  for (const auto& why : result.status_reasons) std::fprintf(stderr, "[rotorlab]   %s\n", why.c_str());
+  if (!quiet) {
+    for (const auto& c : result.components)
+      if (c.kind == "rotor")
+        std::fprintf(stderr, "[rotorlab] %-10s CT %.6g  CP %.6g  CMz %.6g\n", c.name.c_str(), c.ct, c.cp, c.cf(5));
+    std::fprintf(stderr, "[rotorlab] wrote %s/summary.json (%.2f s)\n", out.c_str(), result.wall_time);
+  }
+  return result.status == "failed" ? 1 : 0;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream os;
+  os << f.rdbuf();
+  return f ? os.str() : std::string();
+}
+
+// `rotorlab run --restart DIR`: the case, --quick and the checkpoint interval come from
+// DIR/checkpoint (run.txt, case.yaml); the build and plugins must be those that wrote it.
+int cmd_restart(const CaseArgs& given, const std::vector<std::string>& args, PluginHost& host) {
+  const std::string& out = given.restart;
+  auto refuse = [&](const std::string& why) {
+    std::fprintf(stderr, "rotorlab: error: --restart '%s': %s\n", out.c_str(), why.c_str());
+    return 2;
+  };
+  const std::string ck = find_checkpoint(out);
+  if (ck.empty())
+    return refuse("no checkpoint there (" + (fs::path(out) / "checkpoint" / "state.bin").string() +
+                  " is missing); a run writes one with --checkpoint-every N");
+  const std::string run_txt = read_text((fs::path(ck) / "run.txt").string()),
+                    manifest = read_text((fs::path(ck) / "manifest.txt").string());
+  if (run_txt.empty() || manifest.empty()) return refuse("the checkpoint " + ck + " lacks run.txt or manifest.txt");
+  CaseArgs a;
+  a.file = (fs::path(ck) / "case.yaml").string();
+  a.quiet = given.quiet;
+  std::string original;
+  std::istringstream rs(run_txt);
+  for (std::string key; rs >> key;) {
+    if (key == "quick") rs >> a.quick;
+    else if (key == "checkpoint_every_revs") rs >> a.checkpoint_every;
+    else if (key == "case") std::getline(rs >> std::ws, original);
+    else std::getline(rs, key);
+  }
+  if (given.checkpoint_every > 0) a.checkpoint_every = given.checkpoint_every;
+  host.load_default_paths();
+  for (const auto& w : host.warnings()) std::fprintf(stderr, "[rotorlab] warning: %s\n", w.c_str());
+  KernelServices services(out, a.quiet, a.quick);
+  CaseConfig cfg;
+  try {
+    CaseArgs compose = a;
+    compose.quick = false;  // case.yaml has the quick: block applied already
+    cfg = prepare_case(compose, host, services);
+  } catch (const ConfigError& e) {
+    print_config_error(e);
+    return 2;
+  }
+  const std::string now = build_manifest(cfg);
+  if (now != manifest) {
+    std::istringstream was(manifest), is(now);
+    std::string l0, l1;
+    while (std::getline(was, l0) && std::getline(is, l1) && l0 == l1) {}
+    return refuse("the checkpoint was written by another build or plugin set: '" + l0 + "' then, '" +
+                  (l0 == l1 ? std::string() : l1) + "' now; restart with the rotorlab and plugins that wrote it");
+  }
+  RunOptions opts{out, a.quiet};
+  if (const std::string why = checkpoint_options(cfg, a.checkpoint_every, a.quick, original, opts); !why.empty())
+    return refuse(why);
+  Simulation sim(cfg, host, services, opts);
+  try {
+    sim.restore(ck);
+  } catch (const Error& e) {
+    return refuse(e.what());
+  }
+  if (!a.quiet)
+    std::fprintf(stderr, "[rotorlab] restart from %s at step %ld of %ld\n", ck.c_str(), sim.completed_steps(),
+                 cfg.time.steps);
+  RunProvenance prov;
+  prov.quick = a.quick;
+  prov.command = "rotorlab";
+  for (const auto& s : args) prov.command += " " + s;
+  std::error_code ec;
+  fs::remove(fs::path(out) / "summary.json", ec);  // never leave an old result behind
+  return run_and_summarize(sim, cfg, host, out, a.quiet, prov);
+}
+
 int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& host) {
   CaseArgs a;
   const std::string err = parse_case_args(args, 1, a, !check_only);
   if (!err.empty()) return usage_error(err);
+  if (!a.restart.empty()) return cmd_restart(a, args, host);
   host.load_default_paths();
   for (const auto& w : host.warnings()) std::fprintf(stderr, "[rotorlab] warning: %s\n", w.c_str());
   KernelServices services(check_only ? "" : a.out, a.quiet, a.quick);
@@ -260,9 +433,13 @@ int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& h
                 cfg.time.steps);
     return 0;
   }
+  RunOptions opts{a.out, a.quiet};
+  if (const std::string why = checkpoint_options(cfg, a.checkpoint_every, a.quick, fs::absolute(a.file).string(), opts);
+      !why.empty())
+    return usage_error(why);
   // Build every plugin object before anything is written: a constructor that rejects its
   // parameters (Params::fail) must leave no output behind.
-  Simulation sim(cfg, host, services, RunOptions{a.out, a.quiet});
+  Simulation sim(cfg, host, services, opts);
   if (const std::string why = claim_output_dir(a.out, a.force); !why.empty()) {
     std::fprintf(stderr, "rotorlab: error: %s\n", why.c_str());
     return 2;
@@ -284,28 +461,7 @@ int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& h
   prov.quick = a.quick;
   prov.command = "rotorlab";
   for (const auto& s : args) prov.command += " " + s;
-  RunResult result;
-  try {
-    result = sim.run();
-  } catch (const std::exception& e) {
-    result.steps = sim.completed_steps();
-    try {
-      write_summary(a.out, cfg, host, result, "failed", e.what(), prov);
-    } catch (const std::exception& w) {  // e.g. the disk that failed the run is full: report both
-      throw Error(std::string(e.what()) + ", and the failed run's summary could not be written: " + w.what());
-    }
-    throw;  // reported by cli_main (exit 1)
-  }
-  write_summary(a.out, cfg, host, result, result.status, "", prov);
-  if (!result.status_reasons.empty()) std::fprintf(stderr, "[rotorlab] status %s:\n", result.status.c_str());
-  for (const auto& why : result.status_reasons) std::fprintf(stderr, "[rotorlab]   %s\n", why.c_str());
-  if (!a.quiet) {
-    for (const auto& c : result.components)
-      if (c.kind == "rotor")
-        std::fprintf(stderr, "[rotorlab] %-10s CT %.6g  CP %.6g  CMz %.6g\n", c.name.c_str(), c.ct, c.cp, c.cf(5));
-    std::fprintf(stderr, "[rotorlab] wrote %s/summary.json (%.2f s)\n", a.out.c_str(), result.wall_time);
-  }
-  return result.status == "failed" ? 1 : 0;
+  return run_and_summarize(sim, cfg, host, a.out, a.quiet, prov);
 }
 
 // `rotorlab bench case CASE [--repeat N] [--set ...] [--quick] --json`: times whole runs.
@@ -461,7 +617,14 @@ const std::map<std::string, const char*>& command_help() {
        "  --unset PATH         delete a key or block of the composed case (repeatable; before --set)\n"
        "  --quick              apply the case's quick: block (a coarse resolution)\n"
        "  --force              replace an earlier run's outputs in a non-empty DIR\n"
-       "  --quiet              no progress on stderr\n"},
+       "  --quiet              no progress on stderr\n"
+       "  --checkpoint-every N write DIR/checkpoint every N revolutions (atomically; the previous one\n"
+       "                       stays until the new one is complete)\n"
+       "usage: rotorlab run --restart DIR [--quiet] [--checkpoint-every N]\n"
+       "Continues the run in DIR from DIR/checkpoint with the case stored there: loads.csv and\n"
+       "wake/history.csv are cut back to the checkpoint's rows and the remaining steps appended; the\n"
+       "results are bitwise those of an uninterrupted run. Exit 2 when DIR has no checkpoint or the\n"
+       "rotorlab build or plugin libraries differ from those that wrote it.\n"},
       {"check",
        "usage: rotorlab check CASE [options]\n"
        "Validates a case and builds every plugin object; runs nothing, writes nothing. Exit 0 or 2.\n"

@@ -21,6 +21,8 @@ struct CaseArgs {
   std::vector<std::string> unsets;  ///< --unset path, applied before the --set values
   bool quick = false, quiet = false;
   bool force = false;  ///< --force: a non-empty output directory's earlier run outputs are replaced
+  long checkpoint_every = 0;  ///< run --checkpoint-every N: a checkpoint every N revolutions (0: none)
+  std::string restart;        ///< run --restart DIR: continue the run in DIR from its checkpoint
 };
 
 /// The run outputs rotorlab writes into an output directory (files and folders, docs/output.md).

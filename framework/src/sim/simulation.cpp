@@ -9,8 +9,12 @@
 
 #include <omp.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cerrno>
 #include <algorithm>
 #include <cmath>
@@ -542,6 +546,239 @@ struct Simulation::Impl {
       write_file_atomic((fs::path(opts.output_dir) / "blade" / (setups[i].name + ".csv")).string(), os.str());
     }
   }
+
+  // Checkpoint and restart (docs/design.md §Checkpoint and restart). The kernel's state: the step
+  // count, controls, averaging sums, solve statistics, blade-map rows, the Scene's last loads and
+  // blade solutions, the VTK series so far and the sizes of the CSV files; phase timers are not
+  // kept. Every plugin's state follows in its own section.
+  std::uint64_t loads_bytes = 0, history_bytes = 0;  // the CSV files' sizes after the last step
+  static std::string history_path(const std::string& out) { return (fs::path(out) / "wake" / "history.csv").string(); }
+
+  template <class A>
+  static void loads_io(A& a, const std::string& name, ComponentLoads& c) {
+    a.begin(name);
+    io(a, "force", c.loads.force);
+    io(a, "moment", c.loads.moment);
+    io(a, "point", c.loads.point);
+    io(a, "power", c.loads.power);
+    io(a, "ct", c.ct);
+    io(a, "cp", c.cp);
+    io(a, "cf", c.cf);
+    a.end();
+  }
+  template <class A>
+  static void solution_io(A& a, BladeSolution& b) {
+    a.begin("solution");
+    io(a, "blades", b.blades);
+    io(a, "stations", b.stations);
+    io(a, "r", b.r);
+    io(a, "dr", b.dr);
+    io(a, "position", b.position);
+    io(a, "force", b.force);
+    io(a, "velocity", b.velocity);
+    io(a, "alpha", b.alpha);
+    io(a, "mach", b.mach);
+    io(a, "cl", b.cl);
+    io(a, "cd", b.cd);
+    io(a, "cm", b.cm);
+    io(a, "gamma", b.gamma);
+    io(a, "inflow", b.inflow);
+    io(a, "residual", b.residual);
+    io(a, "tolerance", b.tolerance);
+    a.end();
+  }
+  // Written by save (A = StateWriter) and read by restore (A = StateReader) from one description;
+  // the names in this order are the archive's layout.
+  template <class A>
+  void kernel_io(A& a) {
+    a.begin("kernel");
+    long steps = cfg.time.steps, rotors = static_cast<long>(setups.size()), nbodies = static_cast<long>(bodies.size());
+    io(a, "steps", steps);
+    io(a, "rotors", rotors);
+    io(a, "bodies", nbodies);
+    if (steps != cfg.time.steps || rotors != static_cast<long>(setups.size()) ||
+        nbodies != static_cast<long>(bodies.size()))
+      throw Error("the checkpoint's state is of a run of " + std::to_string(steps) + " steps with " +
+                  std::to_string(rotors) + " rotors and " + std::to_string(nbodies) + " bodies, the case has " +
+                  std::to_string(cfg.time.steps) + ", " + std::to_string(setups.size()) + " and " +
+                  std::to_string(bodies.size()));
+    io(a, "completed", completed);
+    io(a, "controls", controls.values);
+    io(a, "n_avg", n_avg);
+    for (auto& c : sums) {
+      a.begin("sum " + c.name);
+      io(a, "ct", c.ct);
+      io(a, "cp", c.cp);
+      io(a, "cf", c.cf);
+      a.end();
+    }
+    for (std::size_t i = 0; i < setups.size(); ++i) {
+      a.begin("rotor " + setups[i].name);
+      BladeSolveStats& c = solve_stats[i];
+      io(a, "solves", c.solves);
+      io(a, "unconverged", c.unconverged);
+      io(a, "window_solves", c.window_solves);
+      io(a, "window_unconverged", c.window_unconverged);
+      io(a, "max_residual", c.max_residual);
+      io(a, "window_max_residual", c.window_max_residual);
+      io(a, "tolerance", c.tolerance);
+      solution_io(a, solutions[i]);
+      RotorView& rv = scene.rotors[i];
+      io(a, "state.time", rv.state.time);
+      io(a, "state.psi", rv.state.psi);
+      io(a, "state.theta0", rv.state.theta0);
+      io(a, "state.theta1c", rv.state.theta1c);
+      io(a, "state.theta1s", rv.state.theta1s);
+      io(a, "own_ct", rv.own_ct);
+      loads_io(a, "loads", rv.loads);
+      Eigen::MatrixXd rows(10, static_cast<Eigen::Index>(maps[i].size()));
+      for (std::size_t k = 0; k < maps[i].size(); ++k) {
+        const MapRow& m = maps[i][k];
+        rows.col(static_cast<Eigen::Index>(k)) << m.psi, m.station, m.r, m.inflow, m.alpha, m.cl, m.cd, m.mach,
+            m.gamma, m.dct;
+      }
+      io(a, "blade_map", rows);
+      maps[i].resize(static_cast<std::size_t>(rows.cols()));
+      for (std::size_t k = 0; k < maps[i].size(); ++k) {
+        const auto c = rows.col(static_cast<Eigen::Index>(k));
+        maps[i][k] = {c(0), static_cast<int>(c(1)), c(2), c(3), c(4), c(5), c(6), c(7), c(8), c(9)};
+      }
+      a.end();
+    }
+    for (std::size_t i = 0; i < bodies.size(); ++i) loads_io(a, "body " + scene.bodies[i].name, scene.bodies[i]);
+    io(a, "vehicle", scene.vehicle);
+    io(a, "time", scene.time);
+    io(a, "step", scene.step);
+    io(a, "in_transit.start", in_transit.start);
+    io(a, "in_transit.end", in_transit.end);
+    io(a, "in_transit.gamma", in_transit.gamma);
+    io(a, "in_transit.core", in_transit.core);
+    std::vector<std::string> names;
+    for (const auto& [name, ser] : series) names.push_back(name);
+    io_sequence(a, "vtk_series", names);
+    for (const auto& name : names) {
+      a.begin("vtk " + name);
+      std::vector<double> times;
+      std::vector<std::string> files;
+      for (const auto& [t, f] : series[name].entries()) {
+        times.push_back(t);
+        files.push_back(f);
+      }
+      io_sequence(a, "times", times);
+      io_sequence(a, "files", files);
+      if (times.size() != files.size()) throw Error("vtk series '" + name + "': times and files differ in number");
+      VtkSeries fresh;
+      for (std::size_t k = 0; k < times.size(); ++k) fresh.add(times[k], files[k]);
+      series[name] = fresh;
+      a.end();
+    }
+    io(a, "loads_bytes", loads_bytes);
+    io(a, "history_bytes", history_bytes);
+    a.end();
+  }
+
+  // Plugins in their sections, by component name.
+  template <class A, class F>
+  void plugins_io(A& a, F&& each) {
+    for (std::size_t i = 0; i < surfaces.size(); ++i) {
+      a.begin("blade " + setups[i].name + " (" + cfg.rotors[i].blade.entry->type + ")");
+      each(*surfaces[i]);
+      a.end();
+    }
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      a.begin("body " + cfg.bodies[i].name + " (" + cfg.bodies[i].entry->type + ")");
+      each(*bodies[i]);
+      a.end();
+    }
+    if (wake) {
+      a.begin("wake (" + cfg.wake.entry->type + ")");
+      each(*wake);
+      a.end();
+    }
+    if (trim) {
+      a.begin("trim (" + cfg.trim.entry->type + ")");
+      each(*trim);
+      a.end();
+    }
+  }
+
+  std::string save_state() {
+    StateWriter w;
+    kernel_io(w);
+    plugins_io(w, [&](const auto& p) { p.save_state(w); });
+    return w.bytes();
+  }
+
+  void load_state(const std::string& bytes, const std::string& source) {
+    StateReader r(bytes, source);
+    kernel_io(r);
+    plugins_io(r, [&](auto& p) { p.load_state(r); });
+    if (!r.at_end()) r.fail("entries remain after the last plugin's state");
+    for (std::size_t i = 0; i < setups.size(); ++i) scene.rotors[i].solution = &solutions[i];
+  }
+
+  long checkpoints_written = 0;
+  bool restored = false;  // restore() ran: run() continues from `completed`
+  void write_checkpoint() {
+    const fs::path out(opts.output_dir), dir = out / "checkpoint", tmp = out / "checkpoint.tmp",
+                                         old = out / "checkpoint.old";
+    std::error_code ec;
+    if (!fs::exists(dir) && fs::exists(old / "state.bin")) fs::rename(old, dir);  // a restart from it
+    fs::remove_all(tmp, ec);
+    fs::create_directory(tmp, ec);
+    if (ec) throw Error("cannot create '" + tmp.string() + "': " + ec.message());
+    sync_path(loads_path(), false);
+    loads_bytes = fs::file_size(loads_path());
+    history_bytes = 0;
+    if (wake_csv.is_open()) {
+      sync_path(history_path(opts.output_dir), false);
+      history_bytes = fs::file_size(history_path(opts.output_dir));
+    }
+    const std::string state = save_state();
+    ++checkpoints_written;
+    const char* pause = std::getenv("ROTORLAB_TEST_CHECKPOINT_PAUSE");  // tests/cli/checkpoint_restart.sh
+    if (pause && std::atol(pause) == checkpoints_written) {
+      // A test kills the run here, with state.bin half written: the previous checkpoint must stay.
+      write_synced((tmp / "state.bin").string(), state.substr(0, state.size() / 2));
+      write_synced((tmp / "paused").string(), "");
+      for (;;) ::pause();
+    }
+    write_synced((tmp / "state.bin").string(), state);
+    for (const auto& [name, content] : opts.checkpoint_files) write_synced((tmp / name).string(), content);
+    sync_path(tmp.string(), true);
+    // Keep the previous checkpoint until the new one is in place: find_checkpoint takes
+    // checkpoint.old when a kill falls between the two renames.
+    fs::remove_all(old, ec);
+    if (fs::exists(dir)) fs::rename(dir, old);
+    fs::rename(tmp, dir);
+    sync_path(out.string(), true);
+    fs::remove_all(old, ec);
+  }
+
+  static void sync_path(const std::string& path, bool directory) {
+    const int fd = ::open(path.c_str(), (directory ? O_RDONLY | O_DIRECTORY : O_RDONLY) | O_CLOEXEC);
+    if (fd < 0 || ::fsync(fd) != 0) {
+      const std::string why = std::strerror(errno);
+      if (fd >= 0) ::close(fd);
+      throw Error("cannot sync '" + path + "': " + why);
+    }
+    ::close(fd);
+  }
+
+  static void write_synced(const std::string& path, const std::string& content) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    bool ok = fd >= 0;
+    for (std::size_t done = 0; ok && done < content.size();) {
+      const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      ok = n > 0;
+      if (ok) done += static_cast<std::size_t>(n);
+    }
+    ok = ok && ::fsync(fd) == 0;
+    const std::string why = std::strerror(errno);
+    if (fd >= 0 && ::close(fd) != 0) ok = false;
+    if (!ok) throw Error("cannot write '" + path + "': " + why);
+  }
 };
 
 Simulation::Simulation(const CaseConfig& config, PluginHost& host, const Services& services, RunOptions opts)
@@ -552,6 +789,47 @@ Simulation::Simulation(const CaseConfig& config, PluginHost& host, const Service
 Simulation::~Simulation() = default;
 
 long Simulation::completed_steps() const { return impl_->completed; }
+
+namespace {
+// Cuts `path` back to `bytes`, the size it had when the checkpoint was written.
+void truncate_to(const std::string& path, std::uintmax_t bytes) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec || size < bytes)
+    throw Error("cannot restart: '" + path + "' " + (ec ? "cannot be read (" + ec.message() + ")" :
+                "has " + std::to_string(size) + " bytes, fewer than the " + std::to_string(bytes) +
+                " it had at the checkpoint"));
+  fs::resize_file(path, bytes, ec);
+  if (ec) throw Error("cannot truncate '" + path + "': " + ec.message());
+}
+}  // namespace
+
+void Simulation::restore(const std::string& dir) {
+  Impl& s = *impl_;
+  const std::string path = (fs::path(dir) / "state.bin").string();
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << f.rdbuf();
+  if (!f) throw Error("cannot read '" + path + "': " + std::strerror(errno));
+  s.load_state(bytes.str(), path);
+  truncate_to(s.loads_path(), s.loads_bytes);
+  if (s.history_bytes > 0) {
+    const std::string h = Impl::history_path(s.opts.output_dir);
+    truncate_to(h, s.history_bytes);
+    s.wake_csv.open(h, std::ios::app);
+    if (!s.wake_csv) throw Error("cannot write '" + h + "': " + std::strerror(errno));
+  }
+  s.restored = true;
+}
+
+std::string find_checkpoint(const std::string& output_dir) {
+  std::error_code ec;
+  for (const char* name : {"checkpoint", "checkpoint.old"}) {
+    const fs::path d = fs::path(output_dir) / name;
+    if (fs::is_regular_file(d / "state.bin", ec)) return d.string();
+  }
+  return "";
+}
 const Scene& Simulation::scene() const { return impl_->scene; }
 
 namespace {
@@ -565,19 +843,31 @@ int stop_signal() noexcept { return g_stop_signal.load(std::memory_order_relaxed
 RunResult Simulation::run() {
   Impl& s = *impl_;
   const auto t0 = std::chrono::steady_clock::now();
-  // A link (or an old file) at loads.csv is removed, not written through; the file is new.
-  std::error_code ec;
-  fs::remove(s.loads_path(), ec);
-  std::ofstream csv(s.loads_path());
+  std::ofstream csv;
+  if (s.restored) {
+    csv.open(s.loads_path(), std::ios::app);  // truncated to the checkpoint's rows by restore()
+  } else {
+    // A link (or an old file) at loads.csv is removed, not written through; the file is new.
+    std::error_code ec;
+    fs::remove(s.loads_path(), ec);
+    csv.open(s.loads_path());
+    csv << s.csv_header();
+  }
   if (!csv) throw Error("cannot write '" + s.loads_path() + "': " + std::strerror(errno));
-  csv << s.csv_header();
   const long N = s.cfg.time.steps;
+  const long every = s.opts.checkpoint_every_steps;
   const bool tty = isatty(2);
   auto last = t0;
   long last_decile = -1;
   RunResult res;
-  for (long n = 0; n < N; ++n) {
+  const long first = s.completed;  // 0, or the checkpoint's step after restore()
+  for (long n = first; n < N; ++n) {
     s.step(n, csv);
+    if (every > 0 && (n + 1) % every == 0 && n + 1 < N) {
+      const double tc = s.now();
+      s.write_checkpoint();
+      s.t_output += s.now() - tc;
+    }
     if (const int sig = g_stop_signal.load(std::memory_order_relaxed))
       throw Error("interrupted by signal " + std::to_string(sig) + " (" + strsignal(sig) + ") after step " +
                   std::to_string(n + 1) + " of " + std::to_string(N) + "; the files written so far are kept");
@@ -591,7 +881,7 @@ RunResult Simulation::run() {
       if (show) {
         last = now;
         last_decile = decile;
-        const double eta = el / (n + 1) * (N - n - 1);
+        const double eta = el / static_cast<double>(n + 1 - first) * static_cast<double>(N - n - 1);
         const double rev = s.cfg.time.steps_per_rev > 0 && s.scene.reference_omega > 0
                                ? double(n + 1) / s.cfg.time.steps_per_rev : 0.0;
         std::fprintf(stderr, "%s[rotorlab] rev %.2f/%.2f  step %ld/%ld  elapsed %.1f s  ETA %.1f s%s",

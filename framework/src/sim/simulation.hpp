@@ -25,6 +25,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rotorlab {
@@ -33,9 +34,21 @@ namespace rotorlab {
 ROTORLAB_API void evaluate_velocity(const VelocitySource& src, PointsIn pts, PointsOut out);
 
 struct RunOptions {
+  RunOptions(std::string dir = "", bool q = false) : output_dir(std::move(dir)), quiet(q) {}
   std::string output_dir;
   bool quiet = false;
+  /// Write a checkpoint (OUTPUT_DIR/checkpoint, see Simulation::restore) after every this many
+  /// wake steps, except after the last; 0: never.
+  long checkpoint_every_steps = 0;
+  /// Files the command adds to every checkpoint beside state.bin (name, content): the case and
+  /// its manifest (build, plugins), which the restart checks.
+  std::vector<std::pair<std::string, std::string>> checkpoint_files;
 };
+
+/// The folder of OUTPUT_DIR's last complete checkpoint: OUTPUT_DIR/checkpoint, or
+/// OUTPUT_DIR/checkpoint.old when a run was killed between the two renames that replace one
+/// checkpoint with the next; "" when there is none.
+ROTORLAB_API std::string find_checkpoint(const std::string& output_dir);
 
 /// Mean coefficients of one component over the averaging window.
 struct ComponentSummary {
@@ -104,6 +117,11 @@ class ROTORLAB_API Simulation {
   /// Runs the whole case, writing outputs into opts.output_dir. Throws Error on divergence (the
   /// files written so far are kept) and on plugin failures.
   RunResult run();
+  /// Continues from the checkpoint folder `dir` (find_checkpoint) written by a run of the same case
+  /// into the same output directory: restores the kernel's and every plugin's state, truncates
+  /// loads.csv and wake/history.csv to the rows they had then; run() then appends the remaining
+  /// steps. Throws Error when the state does not match the case (names and sizes).
+  void restore(const std::string& dir);
   /// Number of completed steps (for the failure summary).
   long completed_steps() const;
   const Scene& scene() const;

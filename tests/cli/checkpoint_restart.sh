@@ -1,0 +1,57 @@
+#!/bin/bash
+# Checkpoint and restart (docs/design.md §Checkpoint and restart): a case run for 4 revolutions in
+# one go, and the same case run with --checkpoint-every 1 and killed (kill -9) while it writes its
+# third checkpoint (ROTORLAB_TEST_CHECKPOINT_PAUSE=3 stops it with state.bin half written), then
+# continued with `rotorlab run --restart` from the checkpoint of revolution 2, must give
+# bitwise-identical loads.csv, wake/history.csv (but for its wall times) and summary.json
+# coefficients (compare_runs.sh).
+# Also: a checkpoint whose manifest names another build is refused with exit 2.
+# Usage: checkpoint_restart.sh ROTORLAB CASE [run options giving 4 revolutions...]
+set -u
+exe=$1; shift
+case_file=$1; shift
+work=$(mktemp -d)
+pid=
+trap '[ -n "$pid" ] && kill -9 $pid 2>/dev/null; rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$exe" run "$case_file" -o "$work/whole" --quiet "$@" 2>"$work/err_whole" || { cat "$work/err_whole"; fail "the whole run failed"; }
+rows=$(($(wc -l <"$work/whole/loads.csv") - 1))
+[ $((rows % 4)) -eq 0 ] || fail "the whole run has $rows steps, not 4 revolutions"
+half=$((rows / 2))
+
+ROTORLAB_TEST_CHECKPOINT_PAUSE=3 "$exe" run "$case_file" -o "$work/part" --quiet --checkpoint-every 1 "$@" \
+  2>"$work/err_part" &
+pid=$!
+# Wait (no time limit: ctest's timeout applies) until the run pauses inside its third checkpoint.
+while [ ! -e "$work/part/checkpoint.tmp/paused" ]; do
+  kill -0 $pid 2>/dev/null || { cat "$work/err_part"; fail "the run ended before its third checkpoint"; }
+  sleep 0.2
+done
+kill -9 $pid
+wait $pid 2>/dev/null
+pid=
+[ -f "$work/part/checkpoint/state.bin" ] || fail "no checkpoint left after kill -9 during the next one"
+killed_rows=$(($(wc -l <"$work/part/loads.csv") - 1))
+[ "$killed_rows" -eq $((3 * rows / 4)) ] || fail "loads.csv has $killed_rows rows at the kill, expected $((3 * rows / 4))"
+
+cp -r "$work/part" "$work/other_build"
+sed -i 's/^plugin_abi .*/plugin_abi 0/' "$work/other_build/checkpoint/manifest.txt"
+"$exe" run --restart "$work/other_build" --quiet 2>"$work/err_other"
+rc=$?
+[ $rc -eq 2 ] || fail "a restart with another build's manifest exited with $rc, expected 2"
+grep -qF "the checkpoint was written by another build or plugin set: 'plugin_abi 0' then, 'plugin_abi " \
+  "$work/err_other" || { cat "$work/err_other"; fail "no message naming the differing build"; }
+
+"$exe" run --restart "$work/part" 2>"$work/err_restart" || { cat "$work/err_restart"; fail "the restart failed"; }
+grep -qF "restart from $work/part/checkpoint at step $half of $rows" "$work/err_restart" ||
+  { cat "$work/err_restart"; fail "the restart did not start at step $half of $rows"; }
+[ ! -e "$work/part/checkpoint.tmp" ] || fail "the killed checkpoint's temporary folder is left behind"
+if [ -f "$work/whole/wake/history.csv" ]; then  # every column but the wall times (time_*_s)
+  keep() { awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i !~ /^time_.*_s$/) k[i] = 1 }
+    { s = ""; for (i = 1; i <= NF; ++i) if (i in k) s = s "," $i; print s }' "$1"; }
+  cmp -s <(keep "$work/whole/wake/history.csv") <(keep "$work/part/wake/history.csv") ||
+    fail "wake/history.csv differs between one run and the restart (wall times aside)"
+  echo "ok: wake/history.csv identical but for the wall times ($(($(wc -l <"$work/part/wake/history.csv") - 1)) rows)"
+fi
+exec /bin/bash "$(dirname "$0")/compare_runs.sh" "$work/whole" "$work/part" "one run" "a restart at step $half"
