@@ -6,9 +6,21 @@
 # bitwise-identical loads.csv, wake/history.csv (but for its wall times) and summary.json
 # coefficients (compare_runs.sh).
 # Also: a checkpoint whose manifest names another build is refused with exit 2.
-# Usage: checkpoint_restart.sh ROTORLAB CASE [run options giving 4 revolutions...]
+# Options: --yaml asks for the checkpoints with output.checkpoint_every_revs instead of
+# --checkpoint-every; --between-renames also restarts a copy whose checkpoint/ has been renamed to
+# checkpoint.old/ (a kill between the two renames that replace a checkpoint) and compares it too.
+# Usage: checkpoint_restart.sh ROTORLAB [--yaml] [--between-renames] CASE [run options giving 4 revolutions...]
 set -u
 exe=$1; shift
+every=(--checkpoint-every 1)
+renames=0
+while [ $# -gt 0 ]; do
+  case $1 in
+    --yaml) every=(--set output.checkpoint_every_revs=1); shift ;;
+    --between-renames) renames=1; shift ;;
+    *) break ;;
+  esac
+done
 case_file=$1; shift
 work=$(mktemp -d)
 pid=
@@ -20,7 +32,7 @@ rows=$(($(wc -l <"$work/whole/loads.csv") - 1))
 [ $((rows % 4)) -eq 0 ] || fail "the whole run has $rows steps, not 4 revolutions"
 half=$((rows / 2))
 
-ROTORLAB_TEST_CHECKPOINT_PAUSE=3 "$exe" run "$case_file" -o "$work/part" --quiet --checkpoint-every 1 "$@" \
+ROTORLAB_TEST_CHECKPOINT_PAUSE=3 "$exe" run "$case_file" -o "$work/part" --quiet "${every[@]}" "$@" \
   2>"$work/err_part" &
 pid=$!
 # Wait (no time limit: ctest's timeout applies) until the run pauses inside its third checkpoint.
@@ -34,6 +46,18 @@ pid=
 [ -f "$work/part/checkpoint/state.bin" ] || fail "no checkpoint left after kill -9 during the next one"
 killed_rows=$(($(wc -l <"$work/part/loads.csv") - 1))
 [ "$killed_rows" -eq $((3 * rows / 4)) ] || fail "loads.csv has $killed_rows rows at the kill, expected $((3 * rows / 4))"
+
+if [ $renames -eq 1 ]; then
+  cp -r "$work/part" "$work/renamed"
+  mv "$work/renamed/checkpoint" "$work/renamed/checkpoint.old"
+  "$exe" run --restart "$work/renamed" 2>"$work/err_renamed" || { cat "$work/err_renamed"; fail "the restart from checkpoint.old failed"; }
+  grep -qF "restart from $work/renamed/checkpoint.old at step $half of $rows" "$work/err_renamed" ||
+    { cat "$work/err_renamed"; fail "the restart did not take checkpoint.old at step $half"; }
+  [ -f "$work/renamed/checkpoint/state.bin" ] && [ ! -e "$work/renamed/checkpoint.old" ] ||
+    fail "the restart's next checkpoint did not replace checkpoint.old by checkpoint"
+  /bin/bash "$(dirname "$0")/compare_runs.sh" "$work/whole" "$work/renamed" "one run" "a restart from checkpoint.old" ||
+    exit 1
+fi
 
 cp -r "$work/part" "$work/other_build"
 sed -i 's/^plugin_abi .*/plugin_abi 0/' "$work/other_build/checkpoint/manifest.txt"

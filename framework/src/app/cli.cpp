@@ -293,6 +293,20 @@ std::string build_manifest(const CaseConfig& cfg) {
   return m;
 }
 
+// run.txt keeps one value a line: a newline in an override is written as \n, a backslash as \\.
+std::string escape_line(const std::string& s) {
+  std::string o;
+  for (char c : s) o += c == '\n' ? std::string("\\n") : c == '\\' ? std::string("\\\\") : std::string(1, c);
+  return o;
+}
+std::string unescape_line(const std::string& s) {
+  std::string o;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s[i] == '\\' && i + 1 < s.size()) o += s[++i] == 'n' ? '\n' : s[i];
+    else o += s[i];
+  return o;
+}
+
 // Turns --checkpoint-every N (revolutions) into RunOptions; "" or the reason it cannot.
 std::string checkpoint_options(const CaseConfig& cfg, long every_revs, bool quick, const std::string& case_file,
                                RunOptions& o) {
@@ -300,12 +314,14 @@ std::string checkpoint_options(const CaseConfig& cfg, long every_revs, bool quic
   if (cfg.reference_rotor < 0 || cfg.time.steps_per_rev <= 0)
     return "--checkpoint-every counts revolutions of the reference rotor, and this case has none";
   o.checkpoint_every_steps = every_revs * cfg.time.steps_per_rev;
+  std::string run = "quick " + std::to_string(quick ? 1 : 0) + "\ncheckpoint_every_revs " +
+                    std::to_string(every_revs) + "\ncase " + escape_line(case_file) + "\n";
+  for (const auto& v : cfg.overrides) run += "override " + escape_line(v) + "\n";  // for summary.json
   ConfigNode composed = cfg.root;
   rebase_paths(composed);
   o.checkpoint_files = {{"case.yaml", "# composed case " + case_file + " (as config.yaml)\n" + composed.to_yaml()},
                         {"manifest.txt", build_manifest(cfg)},
-                        {"run.txt", "quick " + std::to_string(quick ? 1 : 0) + "\ncheckpoint_every_revs " +
-                                        std::to_string(every_revs) + "\ncase " + case_file + "\n"}};
+                        {"run.txt", run}};
   return "";
 }
 
@@ -362,12 +378,15 @@ int cmd_restart(const CaseArgs& given, const std::vector<std::string>& args, Plu
   a.file = (fs::path(ck) / "case.yaml").string();
   a.quiet = given.quiet;
   std::string original;
+  std::vector<std::string> overrides;
   std::istringstream rs(run_txt);
-  for (std::string key; rs >> key;) {
-    if (key == "quick") rs >> a.quick;
-    else if (key == "checkpoint_every_revs") rs >> a.checkpoint_every;
-    else if (key == "case") std::getline(rs >> std::ws, original);
-    else std::getline(rs, key);
+  for (std::string line; std::getline(rs, line);) {
+    if (line.find(' ') == std::string::npos) continue;
+    const std::string key = line.substr(0, line.find(' ')), value = unescape_line(line.substr(key.size() + 1));
+    if (key == "quick") a.quick = value == "1";
+    else if (key == "checkpoint_every_revs") a.checkpoint_every = std::atol(value.c_str());
+    else if (key == "case") original = value;
+    else if (key == "override") overrides.push_back(value);
   }
   if (given.checkpoint_every > 0) a.checkpoint_every = given.checkpoint_every;
   host.load_default_paths();
@@ -382,6 +401,8 @@ int cmd_restart(const CaseArgs& given, const std::vector<std::string>& args, Plu
     print_config_error(e);
     return 2;
   }
+  cfg.file = original;  // summary.json names the case and the overrides of the first run
+  cfg.overrides = overrides;
   const std::string now = build_manifest(cfg);
   if (now != manifest) {
     std::istringstream was(manifest), is(now);
@@ -434,7 +455,8 @@ int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& h
     return 0;
   }
   RunOptions opts{a.out, a.quiet};
-  if (const std::string why = checkpoint_options(cfg, a.checkpoint_every, a.quick, fs::absolute(a.file).string(), opts);
+  const long every = a.checkpoint_every > 0 ? a.checkpoint_every : cfg.checkpoint_every_revs;
+  if (const std::string why = checkpoint_options(cfg, every, a.quick, a.file, opts);
       !why.empty())
     return usage_error(why);
   // Build every plugin object before anything is written: a constructor that rejects its

@@ -95,6 +95,10 @@ ParamSchema output_schema() {
   s.optional<int>("vtk_every_steps", 0,
                   "VTK snapshot (DIR/vtk/*.pvd series) every this many wake steps; 0: the last step only")
       .min(0);
+  s.optional<int>("checkpoint_every_revs", 0,
+                  "Checkpoint (DIR/checkpoint, for `rotorlab run --restart DIR`) every this many reference-rotor "
+                  "revolutions; 0: none; `--checkpoint-every N` overrides it")
+      .min(0);
   return s;
 }
 
@@ -570,6 +574,7 @@ CaseConfig build_case(const ConfigNode& root_in, const std::string& file, Plugin
   c.blade_maps = op.get_or<bool>("blade_maps", true);
   c.blade_map_revs = op.get_or<int>("blade_map_revs", 1);
   c.vtk_every_steps = op.get_or<int>("vtk_every_steps", 0);
+  c.checkpoint_every_revs = op.get_or<int>("checkpoint_every_revs", 0);
   if (const ConfigNode* pl = root.find("plugins"); pl && !pl->is_seq())
     b.error(pl->loc, "plugins", "expected a list of plugin library files");
   if (const ConfigNode* q = root.find("quick"); q && !q->is_map())

@@ -81,6 +81,7 @@ struct CaseConfig {
   bool blade_maps = true;
   int blade_map_revs = 1;  ///< revolutions covered by the blade maps
   int vtk_every_steps = 0;  ///< VTK snapshot interval in wake steps (0: the last step only)
+  int checkpoint_every_revs = 0;  ///< output.checkpoint_every_revs: checkpoint interval (0: none)
   int map_stations = 0;  ///< 0: the blade model's stations
 };
 
