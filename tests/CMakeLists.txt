@@ -154,8 +154,8 @@ rotorlab_threads_test(threads_agree_abc_full_prescribed configs/abc/full.yaml ${
 # restart for 2 after a kill -9 during the third checkpoint, give bitwise-identical loads.csv and
 # summary coefficients, with dynamic trim: the full ABC configuration (three rotors, panel body)
 # with the prescribed wake (and a restart from checkpoint.old, as a kill between the two renames
-# leaves it), and the isolated ABC coaxial rotor with the VTM (coarse grid; the checkpoints asked
-# for by output.checkpoint_every_revs).
+# leaves it), and the isolated ABC coaxial rotor with the VTM (coarse grid, two nested levels; the
+# checkpoints asked for by output.checkpoint_every_revs).
 function(rotorlab_restart_test name)
   add_test(NAME ${name} COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_restart.sh
     $<TARGET_FILE:rotorlab> ${ARGN})
@@ -166,7 +166,7 @@ rotorlab_restart_test(checkpoint_restart_abc_full_prescribed --between-renames c
   --unset wake --set wake.type=prescribed_wake --set wake.revolutions=1.5 --set blade.tip_loss=none
   --set time.steps_per_rev=36)
 rotorlab_restart_test(checkpoint_restart_abc_vtm --yaml configs/abc/isolated_rotor_vtm.yaml ${four_revs}
-  --set time.steps_per_rev=24 --set wake.cells_per_radius=4 --set wake.levels=1 --set wake.max_distance_radii=3)
+  --set time.steps_per_rev=24 --set wake.cells_per_radius=4 --set wake.levels=2 --set wake.max_distance_radii=3)
 # --restart: a folder without a checkpoint, and a CASE beside it, are refused.
 rotorlab_cli_test(cli_restart_without_checkpoint 2
   "rotorlab: error: --restart 'tests/fixtures/cli': no checkpoint there (tests/fixtures/cli/checkpoint/state.bin is missing)"

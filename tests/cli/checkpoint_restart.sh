@@ -5,7 +5,8 @@
 # continued with `rotorlab run --restart` from the checkpoint of revolution 2, must give
 # bitwise-identical loads.csv, wake/history.csv (but for its wall times) and summary.json
 # coefficients (compare_runs.sh).
-# Also: a checkpoint whose manifest names another build is refused with exit 2.
+# Also: a checkpoint whose manifest names another build, and one whose state.bin is cut short, are
+# refused with exit 2 (and loads.csv left alone).
 # Options: --yaml asks for the checkpoints with output.checkpoint_every_revs instead of
 # --checkpoint-every; --between-renames also restarts a copy whose checkpoint/ has been renamed to
 # checkpoint.old/ (a kill between the two renames that replace a checkpoint) and compares it too.
@@ -66,6 +67,15 @@ rc=$?
 [ $rc -eq 2 ] || fail "a restart with another build's manifest exited with $rc, expected 2"
 grep -qF "the checkpoint was written by another build or plugin set: 'plugin_abi 0' then, 'plugin_abi " \
   "$work/err_other" || { cat "$work/err_other"; fail "no message naming the differing build"; }
+
+cp -r "$work/part" "$work/torn"
+head -c 1000 "$work/part/checkpoint/state.bin" >"$work/torn/checkpoint/state.bin"
+"$exe" run --restart "$work/torn" --quiet 2>"$work/err_torn"
+rc=$?
+[ $rc -eq 2 ] || fail "a restart from a truncated state.bin exited with $rc, expected 2"
+grep -qF "rotorlab: error: --restart '$work/torn': $work/torn/checkpoint/state.bin: in kernel" "$work/err_torn" &&
+  grep -qF ": the archive ends inside '" "$work/err_torn" || { cat "$work/err_torn"; fail "no message naming the torn entry"; }
+cmp -s "$work/torn/loads.csv" "$work/part/loads.csv" || fail "the refused restart changed loads.csv"
 
 "$exe" run --restart "$work/part" 2>"$work/err_restart" || { cat "$work/err_restart"; fail "the restart failed"; }
 grep -qF "restart from $work/part/checkpoint at step $half of $rows" "$work/err_restart" ||
