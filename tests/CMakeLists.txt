@@ -167,6 +167,11 @@ rotorlab_restart_test(checkpoint_restart_abc_full_prescribed --between-renames c
   --set time.steps_per_rev=36)
 rotorlab_restart_test(checkpoint_restart_abc_vtm --yaml configs/abc/isolated_rotor_vtm.yaml ${four_revs}
   --set time.steps_per_rev=24 --set wake.cells_per_radius=4 --set wake.levels=2 --set wake.max_distance_radii=3)
+# The coaxial hover rotor with Weissinger-L blades (open near lattice, Gormont dynamic stall), uniform
+# inflow and the thrust trim (a second of run time).
+rotorlab_restart_test(checkpoint_restart_coaxial_lifting_line configs/examples/coaxial_hover.yaml
+  --set blade.type=weissinger_l --set blade.panels=10 --set blade.dynamic_stall=gormont
+  --set time.revolutions=4 --set time.average_revs=1 --set time.steps_per_rev=24)
 # --restart: a folder without a checkpoint, and a CASE beside it, are refused.
 rotorlab_cli_test(cli_restart_without_checkpoint 2
   "rotorlab: error: --restart 'tests/fixtures/cli': no checkpoint there (tests/fixtures/cli/checkpoint/state.bin is missing)"
