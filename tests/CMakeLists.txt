@@ -151,11 +151,12 @@ rotorlab_threads_test(threads_agree_abc_full_prescribed configs/abc/full.yaml ${
   --set wake.type=prescribed_wake --set wake.revolutions=1.5 --set blade.tip_loss=none)
 
 # Checkpoint and restart (tests/cli/checkpoint_restart.sh): 4 revolutions in one run, and 2 + a
-# restart for 2 after a kill -9 during the third checkpoint, give bitwise-identical loads.csv and
-# summary coefficients, with dynamic trim: the full ABC configuration (three rotors, panel body)
-# with the prescribed wake (and a restart from checkpoint.old, as a kill between the two renames
-# leaves it), and the isolated ABC coaxial rotor with the VTM (coarse grid, two nested levels; the
-# checkpoints asked for by output.checkpoint_every_revs).
+# restart for 2 after a kill -9 during the third checkpoint, give bitwise-identical loads.csv,
+# summary coefficients and end-of-run files (blade/, body/, wake/, vtk/), with dynamic trim: the
+# full ABC configuration (three rotors, panel body) with the prescribed wake and C'_p statistics
+# from the start (and a restart from checkpoint.old, as a kill between the two renames leaves it),
+# and the isolated ABC coaxial rotor with the VTM (coarse grid, two nested levels; the checkpoints
+# asked for by output.checkpoint_every_revs).
 function(rotorlab_restart_test name)
   add_test(NAME ${name} COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_restart.sh
     $<TARGET_FILE:rotorlab> ${ARGN})
@@ -164,7 +165,7 @@ endfunction()
 set(four_revs --set time.revolutions=4 --set time.average_revs=1 --set trim.average_revs=1)
 rotorlab_restart_test(checkpoint_restart_abc_full_prescribed --between-renames configs/abc/full.yaml --quick ${four_revs}
   --unset wake --set wake.type=prescribed_wake --set wake.revolutions=1.5 --set blade.tip_loss=none
-  --set time.steps_per_rev=36)
+  --set time.steps_per_rev=36 --set bodies.fuselage.average_start=0)
 rotorlab_restart_test(checkpoint_restart_abc_vtm --yaml configs/abc/isolated_rotor_vtm.yaml ${four_revs}
   --set time.steps_per_rev=24 --set wake.cells_per_radius=4 --set wake.levels=2 --set wake.max_distance_radii=3)
 # The coaxial hover rotor with Weissinger-L blades (open near lattice, Gormont dynamic stall), uniform

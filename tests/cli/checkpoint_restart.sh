@@ -3,8 +3,8 @@
 # one go, and the same case run with --checkpoint-every 1 and killed (kill -9) while it writes its
 # third checkpoint (ROTORLAB_TEST_CHECKPOINT_PAUSE=3 stops it with state.bin half written), then
 # continued with `rotorlab run --restart` from the checkpoint of revolution 2, must give
-# bitwise-identical loads.csv, wake/history.csv (but for its wall times) and summary.json
-# coefficients (compare_runs.sh).
+# bitwise-identical loads.csv, wake/history.csv (but for its wall times), summary.json
+# coefficients (compare_runs.sh) and the files of blade/, body/, wake/ and vtk/.
 # Also: a checkpoint whose manifest names another build, and one whose state.bin is cut short, are
 # refused with exit 2 (and loads.csv left alone).
 # Options: --yaml asks for the checkpoints with output.checkpoint_every_revs instead of
@@ -88,4 +88,11 @@ if [ -f "$work/whole/wake/history.csv" ]; then  # every column but the wall time
     fail "wake/history.csv differs between one run and the restart (wall times aside)"
   echo "ok: wake/history.csv identical but for the wall times ($(($(wc -l <"$work/part/wake/history.csv") - 1)) rows)"
 fi
+# Every file written at the end from the state (blade maps, body surfaces, wake geometry, VTK series)
+for d in blade body wake vtk; do
+  [ -d "$work/whole/$d" ] || continue
+  diff -r -q -x history.csv "$work/whole/$d" "$work/part/$d" >"$work/diff_$d" ||
+    { cat "$work/diff_$d"; fail "$d/ differs between one run and the restart"; }
+  echo "ok: $d/ identical ($(find "$work/part/$d" -type f ! -name history.csv | wc -l) files)"
+done
 exec /bin/bash "$(dirname "$0")/compare_runs.sh" "$work/whole" "$work/part" "one run" "a restart at step $half"
