@@ -403,3 +403,43 @@ TEST(VtmWake, VelocityGrowingWithinAStepSplitsTheSweeps) {
   EXPECT_EQ(d.at("split_sweeps"), 1.0);
   EXPECT_LT((w.total() - t0).norm(), 1e-12 * t0.norm());
 }
+
+// Checkpoint: a grid restored from another's state (blocks, ω, velocities, classes; the index and
+// neighbour links rebuilt) sweeps and adapts bitwise as the original, and a grid of another
+// spacing refuses the state.
+TEST(VtmGrid, RestoredStateSweepsBitwise) {
+  const Vec3 origin(0.013, -0.02, 0.007);
+  vtm::Grid a(0.1, origin), b(0.1, origin), coarse(0.2, origin);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 50; ++k) {
+    const Vec3 p(u(rng), u(rng), u(rng));
+    a.deposit(p, p + 0.5 * Vec3(u(rng), u(rng), u(rng)), u(rng));
+  }
+  a.adapt(1e-5, 1e-6, Vec3::Zero(), 100.0);
+  for (auto& blk : a.block_list())
+    for (int c = 0; c < vtm::kB3; ++c) blk.u[0][c] = 1.0 + 0.1 * std::sin(c);
+  StateWriter w;
+  a.save_state(w);
+  StateReader in(w.bytes(), "grid");
+  b.load_state(in);
+  EXPECT_TRUE(in.at_end());
+  for (vtm::Grid* g : {&a, &b}) {
+    g->sweep(0, 0.02, vtm::Limiter::Superbee);
+    g->adapt(1e-5, 1e-6, Vec3::Zero(), 100.0);
+  }
+  ASSERT_EQ(a.blocks(), b.blocks());
+  ASSERT_GT(a.blocks(), 8u);
+  for (std::size_t k = 0; k < a.blocks(); ++k) {
+    EXPECT_EQ(a.block_list()[k].w, b.block_list()[k].w) << k;
+    EXPECT_EQ(std::vector<int>(a.block_list()[k].nb, a.block_list()[k].nb + 27),
+              std::vector<int>(b.block_list()[k].nb, b.block_list()[k].nb + 27)) << k;
+  }
+  StateReader in2(w.bytes(), "grid");
+  try {
+    coarse.load_state(in2);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "grid: the grid spacing differs from the case's");
+  }
+}
