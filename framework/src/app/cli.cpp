@@ -293,6 +293,13 @@ std::string build_manifest(const CaseConfig& cfg) {
   return m;
 }
 
+// config.yaml (and a checkpoint's case.yaml): the composed case, runnable again from anywhere.
+std::string composed_case_text(const CaseConfig& cfg, const std::string& file) {
+  ConfigNode composed = cfg.root;
+  rebase_paths(composed);
+  return "# composed case " + file + " (extends, quick: and --set applied; paths made absolute)\n" + composed.to_yaml();
+}
+
 // run.txt keeps one value a line: a newline in an override is written as \n, a backslash as \\.
 std::string escape_line(const std::string& s) {
   std::string o;
@@ -317,9 +324,7 @@ std::string checkpoint_options(const CaseConfig& cfg, long every_revs, bool quic
   std::string run = "quick " + std::to_string(quick ? 1 : 0) + "\ncheckpoint_every_revs " +
                     std::to_string(every_revs) + "\ncase " + escape_line(case_file) + "\n";
   for (const auto& v : cfg.overrides) run += "override " + escape_line(v) + "\n";  // for summary.json
-  ConfigNode composed = cfg.root;
-  rebase_paths(composed);
-  o.checkpoint_files = {{"case.yaml", "# composed case " + case_file + " (as config.yaml)\n" + composed.to_yaml()},
+  o.checkpoint_files = {{"case.yaml", composed_case_text(cfg, case_file)},
                         {"manifest.txt", build_manifest(cfg)},
                         {"run.txt", run}};
   return "";
@@ -474,11 +479,7 @@ int cmd_run(const std::vector<std::string>& args, bool check_only, PluginHost& h
     return 2;
   }
   fs::remove(fs::path(a.out) / "summary.json", ec);  // never leave an old result behind
-  ConfigNode composed = cfg.root;
-  rebase_paths(composed);
-  write_file_atomic((fs::path(a.out) / "config.yaml").string(),
-                    "# composed case " + a.file + " (extends, quick: and --set applied; paths made absolute)\n" +
-                        composed.to_yaml());
+  write_file_atomic((fs::path(a.out) / "config.yaml").string(), composed_case_text(cfg, a.file));
   RunProvenance prov;
   prov.quick = a.quick;
   prov.command = "rotorlab";

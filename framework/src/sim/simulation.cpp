@@ -10,7 +10,6 @@
 #include <omp.h>
 
 #include <fcntl.h>
-#include <sys/stat.h>
 
 #include <atomic>
 #include <chrono>
@@ -366,7 +365,7 @@ struct Simulation::Impl {
     WakeDiagnostics d;
     wake->diagnostics(d);
     if (d.empty()) return;
-    const std::string path = (fs::path(opts.output_dir) / "wake" / "history.csv").string();
+    const std::string path = history_path(opts.output_dir);
     if (!wake_csv.is_open()) {
       std::error_code ec;
       fs::create_directories(fs::path(opts.output_dir) / "wake", ec);
