@@ -350,3 +350,54 @@ TEST(WeissingerL, HoverThrustIsIndependentOfSenseAndShaftDirection) {
 }
 
 }  // namespace
+
+// Checkpoint: a blade model restored from the state of one that ran half a revolution (closed
+// lattice, Gormont stall, fixed inflow) continues bitwise: the same forces, circulation and
+// released rows over the next half revolution. Before its first sub-step a model has no lattice,
+// and its state restores that too.
+TEST(WeissingerL, RestoredStateContinuesBitwise) {
+  QuietServices sv;
+  const auto params = make_params({{"near_wake_closure", std::string("closed")},
+                                   {"dynamic_stall", std::string("gormont")}});
+  const RotorSetup rotor = caradonna_tung();
+  WeissingerL a(params, sv), b(params, sv), fresh(params, sv);
+  for (WeissingerL* w : {&a, &b, &fresh}) w->initialize(rotor, FlightCondition{});
+  const double dt = deg2rad(10.0) / rotor.omega;
+  auto step = [&](WeissingerL& w, int n, BladeSolution& sol, VortexElements& rel) {
+    SubStep s;
+    s.step.index = n;
+    s.step.dt = s.dt = dt;
+    s.k = s.m = 1;
+    s.time = (n + 1) * dt;
+    RotorState st;
+    st.time = s.time;
+    st.psi = rotor.omega * s.time;
+    st.theta0 = deg2rad(8.0 + 4.0 * std::sin(st.psi));  // a pitching section for the stall model
+    w.set_kinematics(s, st);
+    const Points onset = (-0.05 * rotor.tip_speed() * rotor.e3).replicate(1, w.control_points().cols());
+    w.solve(s, onset, sol);
+    w.release(rel);
+  };
+  BladeSolution sa, sb;
+  VortexElements ra, rb;
+  for (int n = 0; n < 18; ++n) step(a, n, sa, ra);
+  StateWriter w;
+  a.save_state(w);
+  StateReader in(w.bytes(), "blade");
+  b.load_state(in);
+  EXPECT_TRUE(in.at_end());
+  ra = VortexElements();
+  for (int n = 18; n < 36; ++n) {
+    step(a, n, sa, ra);
+    step(b, n, sb, rb);
+    ASSERT_TRUE(sa.force == sb.force) << "step " << n;
+    ASSERT_TRUE(sa.gamma == sb.gamma) << "step " << n;
+  }
+  EXPECT_GT(ra.size(), 0u);
+  EXPECT_TRUE(ra.start == rb.start && ra.gamma == rb.gamma);
+  StateWriter none;
+  fresh.save_state(none);
+  StateReader in2(none.bytes(), "blade");
+  b.load_state(in2);
+  EXPECT_EQ(b.rows(), 0);
+}
