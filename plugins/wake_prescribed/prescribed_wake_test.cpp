@@ -128,3 +128,43 @@ TEST(PrescribedWake, SnapshotHasThePolylinesAndPathCsvEveryNode) {
   EXPECT_EQ(rows, 1 + points);
   std::filesystem::remove_all(dir);
 }
+
+// Checkpoint: a wake restored from the state of one that took 10 steps (strength history,
+// relaxed thrust, filaments; the Biot–Savart sources and the fast-summation tree rebuilt) induces
+// bitwise the same velocity as the original after 10 more steps with a changing loading.
+TEST(PrescribedWake, RestoredStateContinuesBitwise) {
+  pw_test::NullServices s;
+  pw_test::OneRotor rotor(1.0, 100.0, 4, 0.2, 2.0);
+  const auto p = pw_test::params({{"revolutions", 2.0}, {"summation", std::string("fast")}});
+  PrescribedWake a(p, s), b(p, s);
+  a.initialize(rotor.scene);
+  b.initialize(rotor.scene);
+  const double dt = 2 * kPi / 36 / 100.0;
+  auto advance = [&](PrescribedWake& w, int k) {
+    rotor.sol.gamma.setConstant(2.0 + 0.1 * std::sin(0.7 * k));
+    rotor.scene.time = (k + 1) * dt;
+    rotor.scene.step = k + 1;
+    rotor.scene.rotors[0].state.time = rotor.scene.time;
+    rotor.scene.rotors[0].state.psi = rotor.setup.omega * rotor.scene.time;
+    w.advance(Step{k, rotor.scene.time, dt}, rotor.scene, VortexElements{});
+  };
+  for (int k = 0; k < 10; ++k) advance(a, k);
+  StateWriter st;
+  a.save_state(st);
+  StateReader in(st.bytes(), "wake");
+  b.load_state(in);
+  EXPECT_TRUE(in.at_end());
+  for (int k = 10; k < 20; ++k) {
+    advance(a, k);
+    advance(b, k);
+  }
+  Points x(3, 300);
+  for (Eigen::Index i = 0; i < x.cols(); ++i) x.col(i) = Vec3(std::cos(0.1 * i), std::sin(0.1 * i), -0.002 * i);
+  Points ua = Points::Zero(3, x.cols()), ub = ua;
+  a.add_induced_velocity(x, ua);
+  b.add_induced_velocity(x, ub);
+  EXPECT_GT(ua.norm(), 0.0);
+  EXPECT_TRUE(ua == ub);
+  ASSERT_EQ(a.filaments().size(), b.filaments().size());
+  EXPECT_TRUE(a.filaments().back().points == b.filaments().back().points);
+}
