@@ -303,5 +303,45 @@ TEST(VortexPanelsPlugin, PanelCountBeyondTheLimitIsAnError) {
   EXPECT_NO_THROW(VortexPanels(make_params({{"panels_axial", 100}, {"panels_around", 60}}), kServices));
 }
 
+// Checkpoint: a pulsing sphere restored after 15 steps (strengths and the previous ones for
+// ∂φ/∂t, pressures, C'_p sums and history) gives bitwise the same loads, mean and RMS C'_p and
+// induced velocity as the original after 15 more.
+TEST(VortexPanelsPlugin, RestoredStateContinuesBitwise) {
+  const Params p = make_params({{"geometry", std::string("sphere")}, {"radius", 0.5}, {"panels_axial", 16L},
+                                {"panels_around", 16L}, {"average_start", 0.05}});
+  VortexPanels a(p, kServices), b(p, kServices);
+  BodySetup su = setup("sphere");
+  su.reference_omega = 2 * kPi / 0.12;
+  const FlightCondition f = flight(20.0);
+  a.initialize(su, f);
+  b.initialize(su, f);
+  auto solve = [&](VortexPanels& body, int n) {
+    const double t = 0.01 * (n + 1);
+    Points on(3, body.control_points().cols());
+    on.colwise() = f.freestream * (1 + 0.2 * std::sin(2 * kPi * t / 0.12));
+    body.solve(Step{n, t, 0.01}, on);
+  };
+  for (int n = 0; n < 15; ++n) solve(a, n);
+  StateWriter w;
+  a.save_state(w);
+  StateReader in(w.bytes(), "body");
+  b.load_state(in);
+  EXPECT_TRUE(in.at_end());
+  for (int n = 15; n < 30; ++n) {
+    solve(a, n);
+    solve(b, n);
+  }
+  EXPECT_TRUE(a.loads().force == b.loads().force);
+  EXPECT_TRUE(a.cpm_mean() == b.cpm_mean());
+  EXPECT_TRUE(a.cpm_rms() == b.cpm_rms());
+  EXPECT_GT(a.cpm_rms().maxCoeff(), 0.0);
+  Points x(3, 400);
+  for (Eigen::Index i = 0; i < x.cols(); ++i) x.col(i) = Vec3(0.6 + 0.01 * i, 0.3, 0.1);
+  Points ua = Points::Zero(3, x.cols()), ub = ua;
+  a.add_induced_velocity(x, ua);
+  b.add_induced_velocity(x, ub);
+  EXPECT_TRUE(ua == ub);
+}
+
 }  // namespace
 }  // namespace rotorlab
