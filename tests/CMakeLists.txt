@@ -180,6 +180,9 @@ rotorlab_cli_test(cli_restart_without_checkpoint 2
 rotorlab_cli_test(cli_restart_takes_no_case 2
   "rotorlab: error: --restart DIR continues the run in DIR with the case of its checkpoint: give no CASE, -o, --set, --unset, --quick or --force"
   run ${ct} --restart tests/fixtures/cli)
+rotorlab_cli_test(cli_checkpoint_without_rotor 2
+  "rotorlab: error: checkpoints (--checkpoint-every, output.checkpoint_every_revs) are counted in revolutions of the reference rotor, and this case has none"
+  run configs/validation/sphere.yaml -o ${ROTORLAB_CLI_OUT}/ckpt_sphere --checkpoint-every 1)
 rotorlab_cli_test(cli_checkpoint_every_not_positive 2
   "rotorlab: error: --checkpoint-every needs a positive whole number of revolutions"
   run ${ct} -o ${ROTORLAB_CLI_OUT}/ckpt0 --checkpoint-every 0)

@@ -319,7 +319,8 @@ std::string checkpoint_options(const CaseConfig& cfg, long every_revs, bool quic
                                RunOptions& o) {
   if (every_revs <= 0) return "";
   if (cfg.reference_rotor < 0 || cfg.time.steps_per_rev <= 0)
-    return "--checkpoint-every counts revolutions of the reference rotor, and this case has none";
+    return "checkpoints (--checkpoint-every, output.checkpoint_every_revs) are counted in revolutions of the "
+           "reference rotor, and this case has none";
   o.checkpoint_every_steps = every_revs * cfg.time.steps_per_rev;
   std::string run = "quick " + std::to_string(quick ? 1 : 0) + "\ncheckpoint_every_revs " +
                     std::to_string(every_revs) + "\ncase " + escape_line(case_file) + "\n";
