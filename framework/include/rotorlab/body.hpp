@@ -44,10 +44,11 @@ class ROTORLAB_VISIBLE Body : public VelocitySource {
   /// Sets inside[i] = 1 for each point (3×N, global [m]) inside the body's closed surfaces and leaves
   /// the other entries alone (a wake keeps its vorticity out of there). Default: no interior.
   virtual void mark_interior(PointsIn points, std::vector<char>& inside) const {}
-  /// Checkpoint and restart (rotorlab/state.hpp, docs/design.md §Checkpoint and restart): writes
-  /// every value a restart needs to continue bitwise identically (strengths and their history, statistics), after a
-  /// wake step; caches are not written but rebuilt from the state. load_state reads the same entries
-  /// back into an object built and initialized from the same case (it replaces what initialize set).
+  /// Checkpoint and restart (rotorlab/state.hpp, docs/design.md §Checkpoint and restart):
+  /// save_state writes every value a restart needs to continue bitwise identically (strengths and
+  /// their history, statistics), after a wake step; caches are not written but rebuilt from the
+  /// state. load_state reads the same entries back into an object built and initialized from the
+  /// same case (it replaces what initialize set).
   virtual void save_state(StateWriter& out) const = 0;
   virtual void load_state(StateReader& in) = 0;
 };

@@ -32,10 +32,11 @@ class ROTORLAB_VISIBLE LiftingSurface : public VelocitySource {
   /// copies it into RotorSetup::near_wake for the wake model and refuses a closure the wake model
   /// cannot continue (WakeModel::required_closure).
   virtual NearWake near_wake() const { return {}; }
-  /// Checkpoint and restart (rotorlab/state.hpp, docs/design.md §Checkpoint and restart): writes
-  /// every value a restart needs to continue bitwise identically (lattice rows, section history), after a
-  /// wake step; caches are not written but rebuilt from the state. load_state reads the same entries
-  /// back into an object built and initialized from the same case (it replaces what initialize set).
+  /// Checkpoint and restart (rotorlab/state.hpp, docs/design.md §Checkpoint and restart):
+  /// save_state writes every value a restart needs to continue bitwise identically (lattice rows,
+  /// section history), after a wake step; caches are not written but rebuilt from the state.
+  /// load_state reads the same entries back into an object built and initialized from the same case
+  /// (it replaces what initialize set).
   virtual void save_state(StateWriter& out) const = 0;
   virtual void load_state(StateReader& in) = 0;
   /// Default: a strip-theory surface induces nothing on others.

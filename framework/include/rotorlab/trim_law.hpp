@@ -43,10 +43,11 @@ class ROTORLAB_VISIBLE TrimLaw {
   /// Updates `controls` after `step` from the loads in `scene`.
   virtual void update(const Step& step, const Scene& scene, ControlSet& controls) = 0;
   virtual TrimStatus status() const = 0;
-  /// Checkpoint and restart (rotorlab/state.hpp, docs/design.md §Checkpoint and restart): writes
-  /// every value a restart needs to continue bitwise identically (integrators, averaging windows), after a
-  /// wake step; caches are not written but rebuilt from the state. load_state reads the same entries
-  /// back into an object built and initialized from the same case (it replaces what initialize set).
+  /// Checkpoint and restart (rotorlab/state.hpp, docs/design.md §Checkpoint and restart):
+  /// save_state writes every value a restart needs to continue bitwise identically (integrators,
+  /// averaging windows), after a wake step; caches are not written but rebuilt from the state.
+  /// load_state reads the same entries back into an object built and initialized from the same case
+  /// (it replaces what initialize set).
   virtual void save_state(StateWriter& out) const = 0;
   virtual void load_state(StateReader& in) = 0;
 };

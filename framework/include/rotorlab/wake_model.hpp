@@ -56,10 +56,11 @@ class ROTORLAB_VISIBLE WakeModel : public VelocitySource {
   virtual bool snapshot(const Scene& scene, VtkDataset& out) const { return false; }
   /// Appends the wake's diagnostics (see WakeDiagnostics); called at the end.
   virtual void diagnostics(WakeDiagnostics& out) const {}
-  /// Checkpoint and restart (rotorlab/state.hpp, docs/design.md §Checkpoint and restart): writes
-  /// every value a restart needs to continue bitwise identically (filaments, cells, inflow and relaxation history), after a
-  /// wake step; caches are not written but rebuilt from the state. load_state reads the same entries
-  /// back into an object built and initialized from the same case (it replaces what initialize set).
+  /// Checkpoint and restart (rotorlab/state.hpp, docs/design.md §Checkpoint and restart):
+  /// save_state writes every value a restart needs to continue bitwise identically (filaments,
+  /// cells, inflow and relaxation history), after a wake step; caches are not written but rebuilt
+  /// from the state. load_state reads the same entries back into an object built and initialized
+  /// from the same case (it replaces what initialize set).
   virtual void save_state(StateWriter& out) const = 0;
   virtual void load_state(StateReader& in) = 0;
 };
