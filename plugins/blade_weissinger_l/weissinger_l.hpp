@@ -64,6 +64,8 @@ class WeissingerL final : public rotorlab::LiftingSurface {
   /// call's size and both are parallel inside, so a result must not depend on how the kernel
   /// would split the points over threads (1 and 2 threads gave C_T 1.7e-8 apart in the VTM).
   bool batch_evaluation() const override { return true; }
+  void save_state(rotorlab::StateWriter& out) const override;
+  void load_state(rotorlab::StateReader& in) override;
 
   /// Blade geometry at blade-0 azimuth psi0 (exposed for tests).
   rotorlab::wl::SurfacePose pose_at(double psi0, const rotorlab::RotorState& state) const;
@@ -71,6 +73,7 @@ class WeissingerL final : public rotorlab::LiftingSurface {
   int rows() const { return lattice_ ? lattice_->options().rows : 0; }
 
  private:
+  rotorlab::wl::LatticeOptions lattice_options(int rows) const;
   const rotorlab::Services* services_ = nullptr;
   int panels_ = 20;
   std::string spacing_ = "cosine";
@@ -90,6 +93,15 @@ class WeissingerL final : public rotorlab::LiftingSurface {
   std::vector<double> r_;           // node radii
   std::unique_ptr<rotorlab::wl::NearLattice> lattice_;
   rotorlab::wl::GormontStall stall_;
+  // The α not yet committed to stall_, the last step's time and the warnings given (save/load_state).
+  template <class A, class W>
+  static void history_io(A& a, W& w) {
+    rotorlab::io(a, "solved", w.solved_);
+    rotorlab::io(a, "solved_alpha", w.solved_alpha_);
+    rotorlab::io(a, "solved_time", w.solved_time_);
+    rotorlab::io(a, "last_time", w.last_time_);
+    rotorlab::io(a, "warned", w.warned_);
+  }
   bool solved_ = false;            // α of the last solve, committed to stall_ when the sub-step ends
   Eigen::VectorXd solved_alpha_;
   double solved_time_ = 0.0;
