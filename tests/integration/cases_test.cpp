@@ -328,8 +328,9 @@ INSTANTIATE_TEST_SUITE_P(Presets, WakeSwap, testing::Values("prescribed_wake", "
 // is as far off and its second, which sees the first's new circulation, within 3e-6. Corrections
 // take the lag away (the first rotor then agrees with Jacobi to 8e-10), but the rotor solved
 // second keeps a bias of 1.7e-7 that no further pass removes (6 and 12 corrections agree to
-// 1e-15; renaming the rotors moves the bias to the other one). Not yet explained
-// (docs/design.md); bounded here at 1e-6 so that it cannot grow unnoticed. The second rotor of one
+// 1e-15; renaming the rotors moves the bias to the other one). It comes with the convection of the
+// near-lattice rows: with convect_near_wake: false Gauss–Seidel and Jacobi agree to 1e-13. Not yet
+// explained further (docs/design.md); bounded here at 1e-6 so that it cannot grow unnoticed. The second rotor of one
 // Gauss–Seidel pass must differ from Jacobi's by more than 1e-5, or the test shows nothing.
 TEST(Coupling, SchemesConvergeToTheSameCoupledSolution) {
   const std::string af = kSrc + "/data/airfoils/naca0012.csv";
