@@ -126,7 +126,8 @@ void Grid::link() {
           b.nb[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 1)] = find(b.b[0] + dx, b.b[1] + dy, b.b[2] + dz);
 }
 
-Vec3 Grid::adapt(double eps_on, double eps_off, const Vec3& c, double max_distance, double gmax) {
+Vec3 Grid::adapt(double eps_on, double eps_off, const Vec3& c, double max_distance, double gmax,
+                 double* deleted_abs) {
   const double own_max = update_max();
   const double g = gmax < 0.0 ? own_max : gmax;
   Vec3 deleted = Vec3::Zero();
@@ -168,8 +169,11 @@ Vec3 Grid::adapt(double eps_on, double eps_off, const Vec3& c, double max_distan
       kept.push_back(blocks_[i]);
       continue;
     }
-    for (int d = 0; d < 3; ++d)
-      for (int c2 = 0; c2 < kB3; ++c2) deleted(d) += blocks_[i].w[d][c2];
+    for (int c2 = 0; c2 < kB3; ++c2) {
+      const Vec3 w(blocks_[i].w[0][c2], blocks_[i].w[1][c2], blocks_[i].w[2][c2]);
+      deleted += w;
+      if (deleted_abs) *deleted_abs += w.norm() * h_ * h_ * h_;
+    }
   }
   blocks_.swap(kept);
   index_.clear();

@@ -94,8 +94,10 @@ class Grid {
   /// Largest |ω| of any cell (updates each block's wmax).
   double update_max();
   /// Adaptation (see the header comment) against the largest |ω| gmax (< 0: this grid's own, from
-  /// update_max()); returns the Σ ω h³ deleted.
-  Vec3 adapt(double eps_on, double eps_off, const Vec3& centre, double max_distance, double gmax = -1.0);
+  /// update_max()); returns the Σ ω h³ deleted, and adds Σ |ω| h³ of it to *deleted_abs when given
+  /// (the vector sum cancels over closed vortex loops; the magnitude says how much left).
+  Vec3 adapt(double eps_on, double eps_off, const Vec3& centre, double max_distance, double gmax = -1.0,
+             double* deleted_abs = nullptr);
   /// Rebuilds the neighbour tables (after blocks were added or removed).
   void link();
   /// One sweep along axis d with time step dt, velocities from Block::u. Returns max |c|.

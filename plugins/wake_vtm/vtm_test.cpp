@@ -139,6 +139,25 @@ TEST(VtmGrid, DepositionIsExactForTheVorticityVector) {
   EXPECT_LT((g.total() - expect).norm(), 1e-12 * expect.norm());
 }
 
+// Deletion reports what left both ways: a closed square vortex loop (Γ = 1, side 0.4) deposited
+// beyond max_distance is deleted whole; its Σ ω h³ is zero (a closed loop), and Σ |ω| h³ deleted
+// equals what the cells held, to round-off.
+TEST(VtmGrid, DeletionCountsTheMagnitudeOfWhatLeaves) {
+  vtm::Grid g(0.1, Vec3(0.013, -0.02, 0.007));
+  const Vec3 c(5.0, 0.0, 0.0), p[4] = {c + Vec3(0, -0.2, -0.2), c + Vec3(0, 0.2, -0.2), c + Vec3(0, 0.2, 0.2),
+                                     c + Vec3(0, -0.2, 0.2)};
+  for (int k = 0; k < 4; ++k) g.deposit(p[k], p[(k + 1) % 4], 1.0);
+  double held = 0.0;
+  for (const auto& b : g.block_list())
+    for (int i = 0; i < vtm::kB3; ++i) held += Vec3(b.w[0][i], b.w[1][i], b.w[2][i]).norm() * 1e-3;
+  ASSERT_GT(held, 1.0);  // at least the loop's length × Γ, smeared over cells
+  double gone = 0.0;
+  const Vec3 vec = g.adapt(1e-6, 1e-7, Vec3::Zero(), 2.0, -1.0, &gone);
+  EXPECT_EQ(g.block_list().size(), 0u);
+  EXPECT_LT(vec.norm(), 1e-12 * held);
+  EXPECT_NEAR(gone, held, 1e-12 * held);
+}
+
 // Area-weighted deposition keeps Σ ω h³ and also the first moment Σ x_c ⊗ ω_c h³ = Σ Γ ∫ x ⊗ dl
 // (= Γ ½(a + b) ⊗ (b − a) per segment): the vorticity stays centred where it was released. The
 // cell deposition moves each piece to its cell centre, so its first moment is off by up to

@@ -233,7 +233,7 @@ Vec3 VorticityTransportWake::adapt_all() {
         }
     }
   }
-  for (Level& lv : levels_) del += lv.grid->adapt(eps_on_, eps_off_, centre_, max_distance_, g);
+  for (Level& lv : levels_) del += lv.grid->adapt(eps_on_, eps_off_, centre_, max_distance_, g, &deleted_abs_);
   invalidate();
   time_adapt_ += now() - t0;
   return del;
@@ -598,6 +598,7 @@ void VorticityTransportWake::diagnostics(WakeDiagnostics& out) const {
   out.emplace_back("vortical_cells", static_cast<double>(vortical));
   out.emplace_back("vorticity_abs_m3_s", abs_sum);            // Σ |ω| h³ kept
   out.emplace_back("deleted_far_m3_s", deleted_.norm());       // |Σ ω h³| deleted beyond max_distance or quiet
+  out.emplace_back("deleted_far_abs_m3_s", deleted_abs_);      // Σ |ω| h³ of the same (no cancellation)
   out.emplace_back("removed_in_bodies_m3_s", clipped_abs_);   // Σ |ω| h³ removed inside bodies
   out.emplace_back("flushed_abs_m3_s", flushed_abs_);          // Σ |ω| h³ set to zero below flush · max|ω|
   out.emplace_back("last_subcycles", static_cast<double>(last_subcycles_));
@@ -621,6 +622,7 @@ void VorticityTransportWake::state_io(A& a, S& s) {
     a.end();
   }
   io(a, "deleted", s.deleted_);
+  io(a, "deleted_abs", s.deleted_abs_);
   io(a, "clipped", s.clipped_);
   io(a, "clipped_abs", s.clipped_abs_);
   io(a, "flushed_abs", s.flushed_abs_);

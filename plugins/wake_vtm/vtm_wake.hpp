@@ -88,6 +88,7 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   /// Marks the velocity source stale (after the cells changed); it is rebuilt when next needed.
   void invalidate() { fmm_current_ = false; }
   rotorlab::Vec3 deleted() const { return deleted_; }
+  double deleted_abs() const { return deleted_abs_; }
   /// Σ ω h³ and Σ |ω| h³ removed from cells inside bodies [m³/s].
   rotorlab::Vec3 clipped() const { return clipped_; }
   double clipped_magnitude() const { return clipped_abs_; }
@@ -137,6 +138,7 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   template <class A, class S>
   static void state_io(A& a, S& s);
   rotorlab::Vec3 deleted_ = rotorlab::Vec3::Zero(), clipped_ = rotorlab::Vec3::Zero();
+  double deleted_abs_ = 0.0;  // Σ |ω| h³ deleted (adapt_all: far and quiet blocks)
   double clipped_abs_ = 0.0, flushed_abs_ = 0.0, flush_ = 1e-8;
   rotorlab::InteriorTest interior_;  // the scene's body interior test (empty without bodies)
   bool classified_ = false;          // cells carry classes (nested levels or bodies)
