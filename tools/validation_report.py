@@ -22,6 +22,7 @@ import csv
 import json
 import math
 import os
+import shutil
 import sys
 
 import numpy as np
@@ -308,9 +309,10 @@ def main(argv):
         f.write("# %s\n\n%s" % (manifest.get("title") or "Validation", body))
     if docs:
         img = os.path.join(os.path.dirname(docs), "img", "validation")
+        os.makedirs(img, exist_ok=True)
         for c in cases:
             if c.get("figure"):
-                figure(c, img)
+                shutil.copyfile(os.path.join(out, "figures", c["figure"]), os.path.join(img, c["figure"]))
         with open(docs) as f:
             text = f.read()
         if BEGIN not in text or END not in text:

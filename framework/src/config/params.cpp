@@ -63,17 +63,17 @@ void Params::set(const std::string& key, ParamValue v, SourceLocation loc) {
   locs_[key] = std::move(loc);
 }
 
-namespace {
-
-bool ends_with(const std::string& s, const std::string& suf) {
-  return s.size() >= suf.size() && s.compare(s.size() - suf.size(), suf.size(), suf) == 0;
-}
-
 bool parse_double(const std::string& s, double& out) {
   if (s.empty()) return false;
   std::istringstream is(s);
   is >> out;
   return !is.fail() && is.eof() && std::isfinite(out);
+}
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suf) {
+  return s.size() >= suf.size() && s.compare(s.size() - suf.size(), suf.size(), suf) == 0;
 }
 
 enum class IntParse { Ok, NotAnInteger, TooLarge, TooSmall };

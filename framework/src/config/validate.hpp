@@ -10,6 +10,9 @@
 
 namespace rotorlab {
 
+/// A YAML scalar read as a finite double, the whole text (as the schemas read Double values).
+ROTORLAB_API bool parse_double(const std::string& s, double& out);
+
 /// Validates `block` (a map) against `schema`. Every problem is appended to `diags` (unknown keys
 /// with did-you-mean, wrong types, out-of-range values, bad choices, missing required keys).
 /// `path` is the dotted block path used in messages; keys in `skip` are ignored (e.g. "type").

@@ -5,6 +5,7 @@
 #include "app/cli.hpp"
 #include "config/diagnostics.hpp"
 #include "config/text_file.hpp"
+#include "config/validate.hpp"
 #include "config/yaml_loader.hpp"
 #include "output/json_writer.hpp"
 #include "output/output_writer.hpp"
@@ -49,16 +50,6 @@ struct Suite {
   std::vector<std::string> quick_sets;
 };
 
-bool number(const std::string& s, double& v) {
-  try {
-    std::size_t used = 0;
-    v = std::stod(s, &used);
-    return used == s.size();
-  } catch (...) {
-    return false;
-  }
-}
-
 std::string text(const ConfigNode& n, const char* key) {
   const ConfigNode* x = n.find(key);
   return x && x->is_scalar() ? x->scalar : std::string();
@@ -87,7 +78,7 @@ Comparison read_comparison(const ConfigNode& c, const std::string& path, const f
   if (!m == !f) d.push_back(Diagnostic{c.loc, path, "give one of measured: VALUE or data: FILE.csv", ""});
   if (m) {
     double v = 0;
-    if (!m->is_scalar() || !number(m->scalar, v)) d.push_back(Diagnostic{m->loc, path + ".measured", "expected a number", ""});
+    if (!m->is_scalar() || !parse_double(m->scalar, v)) d.push_back(Diagnostic{m->loc, path + ".measured", "expected a number", ""});
     else k.measured = m->scalar;
   }
   if (f) {
@@ -110,7 +101,7 @@ Comparison read_comparison(const ConfigNode& c, const std::string& path, const f
     }
   }
   const ConfigNode* b = c.find("band");
-  if (!b || !b->is_scalar() || !number(b->scalar, k.band) || !(k.band > 0.0))
+  if (!b || !b->is_scalar() || !parse_double(b->scalar, k.band) || !(k.band > 0.0))
     d.push_back(Diagnostic{b ? b->loc : c.loc, path + ".band", "missing or invalid band (a relative tolerance > 0, e.g. 0.1)", ""});
   return k;
 }
