@@ -222,10 +222,9 @@ struct Simulation::Impl {
     maps.resize(setups.size());
   }
 
-  // The onset at pts: V∞ + in transit + wake + bodies (+ surfaces), leaving out `self`. With
-  // `wake_part`, the wake's share of it is returned there as well (zero without a wake).
-  Points onset_at(PointsIn pts, const VelocitySource* self, Points* wake_part = nullptr,
-                  bool with_surfaces = true) const {
+  // V∞ + in transit + wake + bodies at pts, leaving out `self`. With `wake_part`, the wake's share
+  // of it is returned there as well (zero without a wake).
+  Points onset_without_surfaces(PointsIn pts, const VelocitySource* self, Points* wake_part = nullptr) const {
     Points u(3, pts.cols());
     u.colwise() = cfg.flight.freestream;
     if (count_transit && in_transit.size() > 0) evaluate_velocity(transit_source, pts, u);
@@ -238,9 +237,17 @@ struct Simulation::Impl {
     }
     for (std::size_t i : body_order)
       if (bodies[i].get() != self) evaluate_velocity(*bodies[i], pts, u);
-    if (with_surfaces)
-      for (std::size_t i : rotor_order)
-        if (surfaces[i].get() != self) evaluate_velocity(*surfaces[i], pts, u);
+    return u;
+  }
+  // Adds every lifting surface but `self` at pts, in the order of their names.
+  void add_surfaces(PointsIn pts, const VelocitySource* self, Points& u) const {
+    for (std::size_t i : rotor_order)
+      if (surfaces[i].get() != self) evaluate_velocity(*surfaces[i], pts, u);
+  }
+  // The whole onset at pts, leaving out `self`.
+  Points onset_at(PointsIn pts, const VelocitySource* self) const {
+    Points u = onset_without_surfaces(pts, self);
+    add_surfaces(pts, self, u);
     return u;
   }
 
@@ -289,11 +296,10 @@ struct Simulation::Impl {
     const std::size_t ns = surfaces.size();
     std::vector<Points> fixed(ns), wake_parts(ns);
     for (std::size_t i = 0; i < ns; ++i)
-      fixed[i] = onset_at(surfaces[i]->control_points(), surfaces[i].get(), &wake_parts[i], false);
+      fixed[i] = onset_without_surfaces(surfaces[i]->control_points(), surfaces[i].get(), &wake_parts[i]);
     auto onset = [&](std::size_t i) {
       Points u = fixed[i];
-      for (std::size_t j : rotor_order)
-        if (j != i) evaluate_velocity(*surfaces[j], surfaces[i]->control_points(), u);
+      add_surfaces(surfaces[i]->control_points(), surfaces[i].get(), u);
       return u;
     };
     auto solve = [&](std::size_t i, const Points& u, bool count) {
