@@ -25,7 +25,7 @@ jobs=${JOBS:-$(( cores < 2 ? cores : 2 ))}
 # ctest job; the sanitized suite still runs the short VTM, panel and weissinger_l unit tests.
 # sdk_out_of_tree_plugin installs the build and compiles a plugin against it with the installed
 # package's flags (no sanitizer): it tests the SDK, which the release job covers.
-long_tests='^(CaradonnaTungVtm|AbcRotorVtm|AbcFullVtm)\.|^VtmWake\.(GaussianRingMovesAtSaffmansSpeed|NoVorticityInsideABody)$|^VtmLevels\.RingCrossingALevelInterfaceKeepsSaffmansSpeed$|^WeissingerL\.SubStepsKeepRowsByBladeStep$|^sdk_out_of_tree_plugin$|^Presets/WakeSwap\.|^threads_agree_ct_vtm$|^Wakes/RotorOrder\..*/2$|^checkpoint_restart_abc_vtm$|^validate_quick_baseline$'
+long_tests='^(CaradonnaTungVtm|AbcRotorVtm|AbcFullVtm)\.|^VtmWake\.NoVorticityInsideABody$|^TransportForms/VtmRing\.GaussianRingMovesAtSaffmansSpeed/|^VtmLevels\.RingCrossingALevelInterfaceKeepsSaffmansSpeed$|^WeissingerL\.SubStepsKeepRowsByBladeStep$|^sdk_out_of_tree_plugin$|^Presets/WakeSwap\.|^threads_agree_ct_vtm$|^Wakes/RotorOrder\..*/2$|^checkpoint_restart_abc_vtm$|^validate_quick_baseline$'
 
 # Sanitizer reports end the process with exit code 86, which no test expects of rotorlab itself.
 # detect_leaks stays on: the plugins are dlopen'ed and never dlclose'd before exit, so their

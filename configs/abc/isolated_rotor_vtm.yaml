@@ -1,10 +1,10 @@
 # The isolated ABC coaxial rotor (isolated_rotor.yaml) with Weissinger-L blades and the Vorticity
 # Transport Model wake (docs/vtm.md): the combination of the reference study (§2.6–2.7). Both rotors'
 # blades shed into one VTM grid of nested levels, so each rotor feels the other's wake as well as
-# its blades' near lattices. Trim: K = J⁺/τ with J the VTM's own sensitivity at the trim (finite
+# its blades' near lattices. Trim: K = J⁺/τ with J the VTM's sensitivity at the trim (finite
 # differences, 34 steps per revolution, docs/vtm.md "Forward flight") and τ = 2 revolutions, from a
-# start near the VTM trim. At R/10 the VTM's roll moment swings by ±1.5e-4 over ~30 revolutions at
-# fixed controls, so the 2e-5 tolerance is not reached (residual 6.5e-5 after 24 revolutions).
+# start near the VTM trim. As shipped it trims to a residual of 2.2e-8 in 32 revolutions (99 s on
+# one thread; docs/vtm.md).
 extends: isolated_rotor.yaml
 remove: [blade.stations, wake.coaxial, quick]   # the base's quick sets blade.stations
 name: abc_isolated_rotor_vtm
@@ -28,7 +28,7 @@ trim:
   average_revs: 2
   tolerance: 2.0e-5              # the study's trim criterion
 time:
-  revolutions: 32               # 19 min 36 s on 2 cores with another run (docs/vtm.md)
+  revolutions: 32               # 99 s on one thread with another run (docs/vtm.md)
   steps_per_rev: 68
   average_revs: 2
 quick:

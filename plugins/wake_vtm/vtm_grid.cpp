@@ -191,7 +191,110 @@ double Grid::max_speed() const {
   return m;
 }
 
-double Grid::sweep(int d, double dt, Limiter lim) {
+const Block* Grid::face_neighbour(const Block& B, int c, int d, int side, int& nc) const {
+  int q[3] = {c % kB, (c / kB) % kB, c / (kB * kB)}, o[3] = {0, 0, 0};
+  q[d] += side == 0 ? -1 : 1;
+  if (q[d] < 0) {
+    q[d] += kB;
+    o[d] = -1;
+  } else if (q[d] >= kB) {
+    q[d] -= kB;
+    o[d] = 1;
+  }
+  nc = cell_index(q[0], q[1], q[2]);
+  if (o[d] == 0) return &B;
+  const int id = B.nb[(o[0] + 1) + 3 * (o[1] + 1) + 9 * (o[2] + 1)];
+  return id >= 0 ? &blocks_[static_cast<std::size_t>(id)] : nullptr;
+}
+
+Grid::Production Grid::production() const {
+  Production P;
+  const double vol = h_ * h_ * h_, inv2h = 0.5 / h_;
+  for (const Block& B : blocks_)
+    for (int c = 0; c < kB3; ++c) {
+      if (!B.vortical(c) || B.own[c] != 0) continue;
+      // The cells at ±1 along each axis: block and index.
+      const Block* nbB[3][2];
+      int nbc[3][2];
+      bool ok = true;
+      for (int d = 0; d < 3 && ok; ++d)
+        for (int s = 0; s < 2 && ok; ++s) {
+          nbB[d][s] = face_neighbour(B, c, d, s, nbc[d][s]);
+          ok = nbB[d][s] != nullptr && nbB[d][s]->own[nbc[d][s]] == 0;
+        }
+      if (!ok) continue;
+      const Vec3 w(B.w[0][c], B.w[1][c], B.w[2][c]), u(B.u[0][c], B.u[1][c], B.u[2][c]);
+      double g[3][3], divw = 0.0;  // g[a][d] = ∂_d u_a
+      for (int d = 0; d < 3; ++d) {
+        const Block &m = *nbB[d][0], &p = *nbB[d][1];
+        for (int a = 0; a < 3; ++a) g[a][d] = inv2h * (p.u[a][nbc[d][1]] - m.u[a][nbc[d][0]]);
+        divw += inv2h * (p.w[d][nbc[d][1]] - m.w[d][nbc[d][0]]);
+      }
+      const double wn = w.norm();
+      const Vec3 e = w / wn;
+      double st = 0.0;
+      for (int a = 0; a < 3; ++a)
+        for (int d = 0; d < 3; ++d) st += e(a) * w(d) * g[a][d];
+      P.stretching += vol * st;
+      P.divergence += vol * e.dot(u) * divw;
+      P.compression -= vol * wn * (g[0][0] + g[1][1] + g[2][2]);
+      P.abs += vol * wn;
+      P.divergence_abs += vol * h_ * std::abs(divw);
+      ++P.cells;
+    }
+  return P;
+}
+
+Vec3 Grid::stretch(double dt) {
+  const int n = static_cast<int>(blocks_.size());
+  next_.resize(blocks_.size());
+  const double inv_h = 1.0 / h_;
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int bi = 0; bi < n; ++bi) {
+    const Block& B = blocks_[static_cast<std::size_t>(bi)];
+    auto& out = next_[static_cast<std::size_t>(bi)];
+    out = B.w;
+    for (int c = 0; c < kB3; ++c) {
+      if (!B.vortical(c) || B.own[c] != 0) continue;
+      double g[3][3];  // g[a][d] = ∂_d u_a: central, or one-sided where a neighbour is missing or not owned
+      for (int d = 0; d < 3; ++d) {
+        const double* um[3] = {nullptr, nullptr, nullptr};
+        const double* up[3] = {nullptr, nullptr, nullptr};
+        int cm = -1, cp = -1;
+        for (int side = 0; side < 2; ++side) {
+          int nc = 0;
+          const Block* N = face_neighbour(B, c, d, side, nc);
+          if (!N || N->own[nc] != 0) continue;
+          for (int a = 0; a < 3; ++a) (side == 0 ? um : up)[a] = &N->u[a][nc];
+          (side == 0 ? cm : cp) = nc;
+        }
+        for (int a = 0; a < 3; ++a) {
+          if (cm >= 0 && cp >= 0) g[a][d] = 0.5 * inv_h * (*up[a] - *um[a]);
+          else if (cp >= 0) g[a][d] = inv_h * (*up[a] - B.u[a][c]);
+          else if (cm >= 0) g[a][d] = inv_h * (B.u[a][c] - *um[a]);
+          else g[a][d] = 0.0;
+        }
+      }
+      for (int a = 0; a < 3; ++a)
+        out[a][c] += dt * (B.w[0][c] * g[a][0] + B.w[1][c] * g[a][1] + B.w[2][c] * g[a][2]);
+    }
+  }
+  Vec3 added = Vec3::Zero();
+  const double vol = h_ * h_ * h_;
+  for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {  // in block order: the same sum for any thread count
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < kB3; ++c) added(a) += vol * (next_[bi][a][c] - blocks_[bi].w[a][c]);
+    blocks_[bi].w = next_[bi];
+  }
+  return added;
+}
+
+double Grid::sweep(int d, double dt, Limiter lim, bool tilting) {
+  return tilting ? sweep_form<true>(d, dt, lim) : sweep_form<false>(d, dt, lim);
+}
+
+template <bool kTilting>
+double Grid::sweep_form(int d, double dt, Limiter lim) {
   const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
   const int n = static_cast<int>(blocks_.size());
   next_.resize(blocks_.size());
@@ -208,7 +311,7 @@ double Grid::sweep(int d, double dt, Limiter lim) {
     const Block* L = B.nb[nb_minus] >= 0 ? &blocks_[B.nb[nb_minus]] : nullptr;
     const Block* R = B.nb[nb_plus] >= 0 ? &blocks_[B.nb[nb_plus]] : nullptr;
     auto& out = next_[bi];
-    out[d] = B.w[d];
+    out[d] = B.w[d];  // the flux form leaves ω_d to the other sweeps; the advective form moves it too
     // pencil arrays, index p + 2 for p = −2..9
     double wd[12], wa[12], wb[12], ud[12], ua[12], ub[12];
     for (int j = 0; j < kB; ++j)
@@ -241,31 +344,48 @@ double Grid::sweep(int d, double dt, Limiter lim) {
           }
         }
         // Faces f = 0..8 between pencil cells f−1 and f (cell index 0..7 ↔ p + 2 = 2..9).
-        double Fa[9], Fb[9];
+        double Fa[9], Fb[9], Fd[9] = {};
         for (int f = 0; f <= kB; ++f) {
           const int i0 = f + 1, i1 = f + 2;  // cells p = f−1 and p = f
           const double a = 0.5 * (ud[i0] + ud[i1]);
           const double c = a * lam;
           cmax = std::max(cmax, std::abs(c));
-          const double ta = 0.5 * (wd[i0] * ua[i0] + wd[i1] * ua[i1]);
-          const double tb = 0.5 * (wd[i0] * ub[i0] + wd[i1] * ub[i1]);
-          Fa[f] = waf_flux(wa[i0 - 1], wa[i0], wa[i1], wa[i1 + 1], a, c, lim) - ta;
-          Fb[f] = waf_flux(wb[i0 - 1], wb[i0], wb[i1], wb[i1 + 1], a, c, lim) - tb;
+          if constexpr (kTilting) {
+            const double ta = 0.5 * (wd[i0] * ua[i0] + wd[i1] * ua[i1]);
+            const double tb = 0.5 * (wd[i0] * ub[i0] + wd[i1] * ub[i1]);
+            Fa[f] = waf_flux(wa[i0 - 1], wa[i0], wa[i1], wa[i1 + 1], a, c, lim) - ta;
+            Fb[f] = waf_flux(wb[i0 - 1], wb[i0], wb[i1], wb[i1 + 1], a, c, lim) - tb;
+          } else {
+            Fa[f] = waf_flux(wa[i0 - 1], wa[i0], wa[i1], wa[i1 + 1], a, c, lim);
+            Fb[f] = waf_flux(wb[i0 - 1], wb[i0], wb[i1], wb[i1 + 1], a, c, lim);
+            Fd[f] = waf_flux(wd[i0 - 1], wd[i0], wd[i1], wd[i1 + 1], a, c, lim);
+          }
         }
         for (int p = 0; p < kB; ++p) {
           const int c = base + p * sd;
           out[e1][c] = B.w[e1][c] - lam * (Fa[p + 1] - Fa[p]);
           out[e2][c] = B.w[e2][c] - lam * (Fb[p + 1] - Fb[p]);
+          if constexpr (!kTilting) out[d][c] = B.w[d][c] - lam * (Fd[p + 1] - Fd[p]);
         }
         // Open faces: the grid loses lam·F·h³ through the + face and gains it through the − face.
         auto& o = block_outflow_[bi];
         for (int side = 0; side < 2; ++side) {
           if ((side == 0 ? L : R) != nullptr) continue;
-          const double sgn = side == 0 ? -1.0 : 1.0, fa = sgn * Fa[side == 0 ? 0 : kB], fb = sgn * Fb[side == 0 ? 0 : kB];
-          if (fa == 0.0 && fb == 0.0) continue;
-          o[e1] += fa;
-          o[e2] += fb;
-          o[3] += std::hypot(fa, fb);
+          const int f = side == 0 ? 0 : kB;
+          const double sgn = side == 0 ? -1.0 : 1.0, fa = sgn * Fa[f], fb = sgn * Fb[f];
+          if constexpr (kTilting) {
+            if (fa == 0.0 && fb == 0.0) continue;
+            o[e1] += fa;
+            o[e2] += fb;
+            o[3] += std::hypot(fa, fb);
+          } else {
+            const double fd = sgn * Fd[f];
+            if (fa == 0.0 && fb == 0.0 && fd == 0.0) continue;
+            o[e1] += fa;
+            o[e2] += fb;
+            o[d] += fd;
+            o[3] += std::sqrt(fa * fa + fb * fb + fd * fd);
+          }
         }
       }
   }

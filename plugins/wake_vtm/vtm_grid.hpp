@@ -8,7 +8,9 @@
 // with the face flux F = u_x ω_· − ω_x u_·: the advective part u_x ω_· by WAF (vtm_operator.hpp)
 // with the face speed ½(u_L + u_R), the tilting part −ω_x u_· centrally (average of the two cells).
 // Both blocks that share a face compute its flux from the same 4 cells with the same arithmetic, so
-// Σ ω h³ is conserved to rounding. Sweeps alternate X Y Z / Z Y X (Strang 1968).
+// Σ ω h³ is conserved to rounding. Sweeps alternate X Y Z / Z Y X (Strang 1968). The advective
+// form (sweep with tilting = false, then stretch()) instead advects all three components by WAF in
+// every sweep and adds (ω·∇)u by central differences.
 // Vortex segments (the blades' released shed and trailed vorticity) are deposited exactly: a segment
 // a→b of circulation Γ is cut at the cell faces and each piece ℓ adds Γ ℓ / h³ to its cell, so that
 // Σ ω h³ = Γ (b − a) (shared/design/vtm.md §3.2). That moves each piece's vorticity to its cell
@@ -104,7 +106,14 @@ class Grid {
   /// The flux form keeps Σ ω h³ but for what crosses the open faces of the grid (a block face with
   /// no neighbour): that is added to outflow(), signed, and its magnitude to outflow_abs(), so
   /// that total() before = total() after + the outflow of the sweep, to round-off.
-  double sweep(int d, double dt, Limiter lim);
+  /// With tilting = false the sweep advects all three components by WAF (u_d ω_· only): the
+  /// advective form, whose stretching is then added by stretch().
+  double sweep(int d, double dt, Limiter lim, bool tilting = true);
+  /// The stretching and tilting of the advective form over dt: ω ← ω + dt (ω·∇_h)u on every owned
+  /// vortical cell, ∇_h u by central differences (one-sided where a face neighbour is missing or
+  /// not owned), from the values before the update. Σ ω h³ changes by what it returns [m³/s]; for a
+  /// solenoidal field that is a boundary term, Σ (ω·∇)u h³ = ∮ u (ω·n) dA.
+  Vec3 stretch(double dt);
   /// Σ ω h³ that left through open faces in all sweeps so far [m³/s] (negative: came in).
   const Vec3& outflow() const { return outflow_; }
   /// Σ over open faces and sweeps of |the Σ ω h³ crossing the face| [m³/s].
@@ -115,6 +124,19 @@ class Grid {
   }
   /// Largest |u_d| over all cells and axes [m/s].
   double max_speed() const;
+  /// Where Σ |ω| h³ changes (diagnostics): the conservative form is
+  ///   ∂ω/∂t = ∇ × (u × ω) = (ω·∇)u − (u·∇)ω + u (∇·ω) − ω (∇·u),
+  /// so, with ω̂ = ω/|ω|, d|ω|/dt + u·∇|ω| = ω̂·(ω·∇)u + (ω̂·u)(∇·ω) − |ω|(∇·u). The three terms,
+  /// by central differences of the cell values (ω after the last sweep, u of the last sub-cycle),
+  /// summed times h³ over the owned vortical cells whose six face neighbours exist and are owned
+  /// (`cells` of them; `abs` is their Σ |ω| h³ and `divergence_abs` their Σ h |∇·ω| h³, which is
+  /// zero for a solenoidal field to O(h²) and of the order of `abs` for a field of unrelated cells).
+  struct Production {
+    double stretching = 0.0, divergence = 0.0, compression = 0.0;  ///< [m³/s²]
+    double abs = 0.0, divergence_abs = 0.0;                        ///< [m³/s]
+    long cells = 0;
+  };
+  Production production() const;
   /// Checkpoint: every block (coordinates, ω, velocity, cell classes, activity); the index and
   /// the neighbour links are rebuilt on loading.
   void save_state(StateWriter& out) const;
@@ -132,6 +154,11 @@ class Grid {
     return it == index_.end() ? -1 : it->second;
   }
   int ensure(int x, int y, int z);
+  /// The block holding the cell next to cell c of B along axis d (side 0: −, 1: +), or nullptr;
+  /// nc is that cell's index in it.
+  const Block* face_neighbour(const Block& B, int c, int d, int side, int& nc) const;
+  template <bool kTilting>
+  double sweep_form(int d, double dt, Limiter lim);
   void cell_of(const Vec3& p, long I[3]) const;
 
   double h_;

@@ -231,9 +231,14 @@ double centroid_z(const vtm::Grid& g) {
 
 // Transport in flux form conserves Σ ω h³ to rounding (shared/design/vtm.md §8.1: ≤ 1e-12 Σ|ω|h³ per
 // step); no cell is deleted here (deletion 0, large max_distance).
-TEST(VtmWake, TransportConservesTotalVorticity) {
+// Both transport forms: the flux form keeps Σ ω h³ by itself; the advective form's stretching step
+// changes it by exactly what stretched() reports, which is not zero here (the cells' own velocity
+// is not uniform).
+class VtmForm : public ::testing::TestWithParam<std::string> {};
+INSTANTIATE_TEST_SUITE_P(TransportForms, VtmForm, ::testing::Values("flux", "advective"));
+TEST_P(VtmForm, TransportConservesTotalVorticity) {
   test_support::NullServices ns;
-  VorticityTransportWake w(lossless(0.1), ns);
+  VorticityTransportWake w(lossless(0.1, {{"transport_form", GetParam()}}), ns);
   Scene scene;
   scene.basis.radius = 1.0;
   w.initialize(scene);
@@ -247,26 +252,39 @@ TEST(VtmWake, TransportConservesTotalVorticity) {
   mag *= std::pow(0.1, 3);
   const ExternalVelocity uinf = [](PointsIn p, PointsOut out) { out.colwise() += Vec3(0.3, -0.1, 0.2); };
   for (int n = 0; n < 6; ++n) w.transport(0.05, uinf);
-  EXPECT_LT((w.grid().total() - t0).norm(), 6 * 1e-12 * mag) << (w.grid().total() - t0).transpose();
+  EXPECT_LT((w.grid().total() - w.stretched() - t0).norm(), 6 * 1e-12 * mag) << (w.grid().total() - t0).transpose();
   EXPECT_EQ(w.deleted().norm(), 0.0);
+  if (GetParam() == "flux") {
+    EXPECT_EQ(w.stretched().norm(), 0.0);
+  } else {
+    EXPECT_GT(w.stretched().norm(), 1e-9 * mag);
+  }
 }
 
 // Saffman (1970) / Kelvin: a thin ring of Gaussian core moves at U = Γ/(4πR)(ln(8R/a) − β) with
 // β = (1 + ln 2 − γ_E)/2 = 0.557966 (shared/design/vtm.md §8.3). The design note expects
 // |U/U_th − 1| < 5 % at a/h = 3. CI: R = 1, a = 0.15, h = 0.05, one radius of travel.
-// Full (ROTORLAB_LONG=1): a = 0.1, h = 1/30, 2R of travel.
-TEST(VtmWake, GaussianRingMovesAtSaffmansSpeed) {
+// Full (ROTORLAB_LONG=1): a = 0.1, h = 1/30, 2R of travel. Both transport forms; the ledger (held +
+// flushed + out − stretched = initial Σ ω h³) closes in both.
+namespace {
+double abs_sum(const VorticityTransportWake& w);
+}  // namespace
+class VtmRing : public ::testing::TestWithParam<std::string> {};
+INSTANTIATE_TEST_SUITE_P(TransportForms, VtmRing, ::testing::Values("flux", "advective"));
+TEST_P(VtmRing, GaussianRingMovesAtSaffmansSpeed) {
   const bool full = std::getenv("ROTORLAB_LONG") != nullptr;
   const double R = 1.0, a = full ? 0.1 : 0.15, h = full ? 1.0 / 30.0 : 0.05, gamma = 1.0;
   const double beta = 0.5 * (1.0 + std::log(2.0) - 0.5772156649015329);
   const double U = gamma / (4 * kPi * R) * (std::log(8 * R / a) - beta);
   test_support::NullServices ns;
-  VorticityTransportWake w(params({{"cell_size", h}, {"max_distance_radii", 100.0}, {"fast_tolerance", 1e-3}}), ns);
+  VorticityTransportWake w(
+      params({{"cell_size", h}, {"max_distance_radii", 100.0}, {"fast_tolerance", 1e-3}, {"transport_form", GetParam()}}), ns);
   Scene scene;
   scene.basis.radius = R;
   w.initialize(scene);
   add_ring(w.grid(), R, a, gamma, Vec3::Zero());
-  const double z0 = centroid_z(w.grid());
+  const double z0 = centroid_z(w.grid()), abs0 = abs_sum(w);
+  const Vec3 t0 = w.grid().total();
   if (std::getenv("VTM_TRACE")) std::fprintf(stderr, "z0 %.6f total %.3e %.3e %.3e\n", z0, w.grid().total().x(), w.grid().total().y(), w.grid().total().z());
   const double travel = full ? 2.0 : 1.0, T = travel * R / U;
   const int steps = static_cast<int>(std::ceil(T / (0.8 * h / 1.0)));
@@ -282,6 +300,12 @@ TEST(VtmWake, GaussianRingMovesAtSaffmansSpeed) {
               speed / U, steps, w.grid().cells());
   RecordProperty("ring_speed_theory", std::to_string(U));
   EXPECT_NEAR(speed / U, 1.0, 0.05) << "U = " << speed << " vs Saffman " << U;
+  std::printf("ring: Sigma omega h^3 made by the stretching step %.2e of Sigma |omega| h^3 %.3f\n",
+              w.stretched().norm(), abs0);
+  EXPECT_LT((w.grid().total() + w.deleted() + w.outflow() - w.stretched() - t0).norm(), steps * 1e-12 * abs0);
+  if (GetParam() == "flux") {
+    EXPECT_EQ(w.stretched().norm(), 0.0);
+  }
 }
 
 namespace {
@@ -355,7 +379,7 @@ TEST(VtmLevels, TransferAndTransportConserveTotalVorticityAcrossLevels) {
   for (int l = 0; l < 3; ++l) EXPECT_GT(w.grid(l).total().norm(), 0.0) << "level " << l;
   for (int n = 0; n < 6; ++n) {
     w.transport(0.02, scene.external_velocity);
-    EXPECT_LT((w.total() - expected).norm(), (n + 1) * 1e-12 * mag0) << "step " << n;
+    EXPECT_LT((w.total() - w.stretched() - expected).norm(), (n + 1) * 1e-12 * mag0) << "step " << n;
     EXPECT_EQ(unowned(w), 0.0);
   }
   EXPECT_EQ(w.deleted().norm(), 0.0);
@@ -365,8 +389,8 @@ TEST(VtmLevels, TransferAndTransportConserveTotalVorticityAcrossLevels) {
 
 // No vorticity in a body: a straight vortex carried by a crossflow through a sphere of radius 0.3
 // (the scene's interior test) leaves no vortical cell whose centre is inside it, and what the
-// transport carried in is removed and counted: Σ ω h³ in the cells + the removed part = the
-// initial total to 1e-12.
+// transport carried in is removed and counted: Σ ω h³ in the cells + the removed part − what the
+// stretching step made = the initial total to 1e-12.
 namespace {
 // A scene of radius 1 with one body: a sphere of radius rb about c (its interior test only).
 Scene sphere_scene(double rb, const Vec3& c) {
@@ -400,7 +424,7 @@ TEST(VtmWake, NoVorticityInsideABody) {
       if (b.vortical(c) && w.grid().centre(b, c).norm() < rb) ++inside;
   EXPECT_EQ(inside, 0);
   EXPECT_GT(w.clipped_magnitude(), 0.05);  // the vortex line crossed the sphere
-  EXPECT_LT((w.total() + w.clipped() - t0).norm(), 1e-12 * t0.norm());
+  EXPECT_LT((w.total() + w.clipped() - w.stretched() - t0).norm(), 1e-12 * t0.norm());
   WakeDiagnostics diag;
   w.diagnostics(diag);
   std::map<std::string, double> d(diag.begin(), diag.end());
@@ -414,7 +438,7 @@ TEST(VtmWake, NoVorticityInsideABody) {
 // within the step (here the external flow goes from 0.5 to 2.0 after the first evaluation: 2
 // sub-cycles of 0.1 at h = 0.1, then Courant 2 in the second), that sub-cycle's sweeps are split
 // (into ceil(2/0.8) = 3) instead of running at Courant > 1: the step completes, Σ ω h³ stays exact
-// and the split is counted.
+// but for what the stretching step made (counted), and the split is counted.
 TEST(VtmWake, VelocityGrowingWithinAStepSplitsTheSweeps) {
   test_support::NullServices ns;
   VorticityTransportWake w(lossless(0.1), ns);
@@ -433,7 +457,7 @@ TEST(VtmWake, VelocityGrowingWithinAStepSplitsTheSweeps) {
   w.diagnostics(diag);
   const std::map<std::string, double> d(diag.begin(), diag.end());
   EXPECT_EQ(d.at("split_sweeps"), 1.0);
-  EXPECT_LT((w.total() - t0).norm(), 1e-12 * t0.norm());
+  EXPECT_LT((w.total() - w.stretched() - t0).norm(), 1e-12 * t0.norm());
 }
 
 // Checkpoint: a grid restored from another's state (blocks, ω, velocities, classes; the index and
@@ -606,7 +630,88 @@ TEST(VtmLevels, RingCrossingALevelInterfaceKeepsSaffmansSpeed) {
   RecordProperty("ring_speed_ratio", std::to_string(speed / U));
   EXPECT_GT(fine_max, 0.05);  // the core did cross into the fine level
   EXPECT_NEAR(speed / U, 1.0, 0.05) << "U = " << speed << " vs Saffman " << U;
-  // Σ ω h³ across the interface: held + flushed tails (deleted) + outflow = the initial total.
-  EXPECT_LT((w.total() + w.deleted() + w.outflow() - t0).norm(), steps * 1e-12 * abs0);
+  // Σ ω h³ across the interface: held + flushed tails (deleted) + outflow − made by the stretching
+  // step (advective form) = the initial total.
+  EXPECT_LT((w.total() + w.deleted() + w.outflow() - w.stretched() - t0).norm(), steps * 1e-12 * abs0);
   EXPECT_LT(w.deleted().norm() + w.outflow_abs(), 1e-6 * abs0);
+}
+
+// The production diagnostic against closed forms: on 2×2×2 blocks (16³ cells, h = 0.1), ω = (0, 0,
+// w0 + γ z) and u = ((β − α/2) x, −α y/2, α z) + U, linear, so that the central differences are
+// exact: per cell, stretching ω̂·(ω·∇)u = α ω_z, divergence term (ω̂·u)(∇·ω) = u_z γ, compression
+// −|ω| ∇·u = −β ω_z, and h |∇·ω| = h γ. Counted are the 14³ cells whose six neighbours exist.
+TEST(VtmGrid, ProductionTermsMatchClosedForms) {
+  const double h = 0.1, alpha = 3.0, beta = 0.7, gamma = 2.0, w0 = 5.0;
+  const Vec3 U(1.0, -2.0, 0.5);
+  vtm::Grid g(h, Vec3::Zero());
+  for (int b = 0; b < 8; ++b) g.add(Vec3(0.4 + 0.8 * (b % 2), 0.4 + 0.8 * ((b / 2) % 2), 0.4 + 0.8 * (b / 4)), Vec3::Zero());
+  g.link();
+  ASSERT_EQ(g.blocks(), 8u);
+  double st = 0, dv = 0, cp = 0, ab = 0, dab = 0;
+  long n = 0;
+  for (auto& b : g.block_list())
+    for (int c = 0; c < vtm::kB3; ++c) {
+      const Vec3 x = g.centre(b, c);
+      const double wz = w0 + gamma * x.z();
+      const Vec3 u = U + Vec3((beta - 0.5 * alpha) * x.x(), -0.5 * alpha * x.y(), alpha * x.z());
+      b.w[0][c] = b.w[1][c] = 0.0;
+      b.w[2][c] = wz;
+      for (int a = 0; a < 3; ++a) b.u[a][c] = u(a);
+      const bool inner = (x.array() > h).all() && (x.array() < 1.6 - h).all();
+      if (!inner) continue;
+      ++n;
+      st += alpha * wz * h * h * h;
+      dv += u.z() * gamma * h * h * h;
+      cp -= beta * wz * h * h * h;
+      ab += wz * h * h * h;
+      dab += h * gamma * h * h * h;
+    }
+  ASSERT_EQ(n, 14 * 14 * 14);
+  const vtm::Grid::Production P = g.production();
+  EXPECT_EQ(P.cells, n);
+  EXPECT_NEAR(P.stretching, st, 1e-10 * std::abs(st));
+  EXPECT_NEAR(P.divergence, dv, 1e-10 * std::abs(dv));
+  EXPECT_NEAR(P.compression, cp, 1e-10 * std::abs(cp));
+  EXPECT_NEAR(P.abs, ab, 1e-10 * ab);
+  EXPECT_NEAR(P.divergence_abs, dab, 1e-10 * dab);
+}
+
+// A uniform stream only carries vorticity; with a TVD limiter at |c| ≤ 1 no component's Σ |ω_i| h³
+// can grow. A closed vortex loop of straight segments in general orientation, deposited cell by
+// cell (solenoidal as a line, not as cell values), carried by U = (1, 0.4, −0.3) for 30 sweep
+// triples at Courant ≤ 0.6: the advective form (every component by WAF) keeps Σ_i Σ |ω_i| h³ ≤ its
+// start to 1e-12; the flux form advects each component along its own axis only through the
+// tilting terms, which are central differences, and is reported beside it.
+TEST(VtmGrid, UniformStreamGrowsNoVorticityInTheAdvectiveForm) {
+  const double h = 0.1;
+  const Vec3 U(1.0, 0.4, -0.3);
+  const double dt = 0.6 * h / U.cwiseAbs().maxCoeff();
+  auto l1 = [&](const vtm::Grid& g) {
+    double m = 0.0;
+    for (const auto& b : g.block_list())
+      for (int c = 0; c < vtm::kB3; ++c) m += (std::abs(b.w[0][c]) + std::abs(b.w[1][c]) + std::abs(b.w[2][c])) * h * h * h;
+    return m;
+  };
+  double grown[2] = {0.0, 0.0};
+  for (int form = 0; form < 2; ++form) {
+    vtm::Grid g(h, Vec3(0.013, -0.02, 0.007));
+    const Vec3 p[5] = {Vec3(-0.61, -0.43, -0.2), Vec3(0.52, -0.37, 0.31), Vec3(0.44, 0.58, -0.12), Vec3(-0.3, 0.66, 0.4),
+                       Vec3(-0.71, 0.1, 0.05)};
+    for (int k = 0; k < 5; ++k) g.deposit(p[k], p[(k + 1) % 5], 1.0);
+    const double m0 = l1(g);
+    double worst = 0.0;
+    for (int n = 0; n < 30; ++n) {
+      g.adapt(1e-9, 0.0, Vec3::Zero(), 1e9);
+      for (auto& b : g.block_list())
+        for (int c = 0; c < vtm::kB3; ++c)
+          for (int a = 0; a < 3; ++a) b.u[a][c] = U(a);
+      for (int s = 0; s < 3; ++s) g.sweep(n % 2 == 0 ? s : 2 - s, dt, vtm::Limiter::Superbee, form == 0);
+      worst = std::max(worst, l1(g) / m0 - 1.0);
+    }
+    grown[form] = worst;
+  }
+  std::printf("uniform stream: largest growth of sum |omega_i| h^3 over 30 steps: flux form %+.3e, advective %+.3e\n",
+              grown[0], grown[1]);
+  RecordProperty("flux_form_growth", std::to_string(grown[0]));
+  EXPECT_LE(grown[1], 1e-12);
 }

@@ -28,6 +28,12 @@ ParamSchema VorticityTransportWake::schema() {
                      "keep it", "-").range(0.05, 1.0);
   s.optional<std::string>("limiter", "superbee", "WAF flux limiter")
       .one_of({"superbee", "van_leer", "minmod", "upwind", "lax_wendroff"});
+  s.optional<std::string>("transport_form", "advective",
+                          "flux: curl(u x omega) in flux form, Sigma omega h^3 exact, stretching and tilting "
+                          "as fluxes; advective: every component advected by WAF, then (omega . grad) u "
+                          "added by central differences (Sigma omega h^3 changes by what the ledger counts "
+                          "as stretched; docs/vtm.md)")
+      .one_of({"flux", "advective"});
   s.optional<std::string>("deposition", "cell",
                           "How released vortex segments enter the cells: area_weighted (trilinear "
                           "weights of each piece on the 8 nearest cells: circulation and its centroid "
@@ -80,6 +86,7 @@ VorticityTransportWake::VorticityTransportWake(const Params& p, const Services& 
   if (flush_ > eps_off_ && eps_off_ > 0.0) p.fail("flush", "must not exceed deletion (" + std::to_string(eps_off_) + ")");
   if (eps_off_ > eps_on_) p.fail("deletion", "must not exceed activation (" + std::to_string(eps_on_) + ")");
   write_cells_csv_ = p.get<bool>("write_cells_csv");
+  advective_ = p.get<std::string>("transport_form") == "advective";
 }
 
 double VorticityTransportWake::core() const { return core_factor_ * levels_.front().grid->h(); }
@@ -483,9 +490,9 @@ void VorticityTransportWake::transport(double dt, const ExternalVelocity& extern
       }
       sub /= m;
       const double t0 = now();
-      for (int part = 0; part < m; ++part)
+      for (int part = 0; part < m; ++part) {
         for (int s = 0; s < 3; ++s) {
-          const double c = levels_[l].grid->sweep(forward ? s : 2 - s, sub, limiter_);
+          const double c = levels_[l].grid->sweep(forward ? s : 2 - s, sub, limiter_, !advective_);
           if (c > 1.0 + 1e-12) {
             std::ostringstream os;
             os << "vtm: Courant number " << c << " > 1 in a sweep (velocity grew within the step); "
@@ -493,6 +500,8 @@ void VorticityTransportWake::transport(double dt, const ExternalVelocity& extern
             throw Error(os.str());
           }
         }
+        if (advective_) stretched_ += levels_[l].grid->stretch(sub);
+      }
       time_sweep_ += now() - t0;
     }
     const double t1 = now();
@@ -603,6 +612,12 @@ void VorticityTransportWake::diagnostics(WakeDiagnostics& out) const {
         }
     const std::string k = "level" + std::to_string(l) + "_";
     out.emplace_back(k + "cell_size_m", g.h());
+    const vtm::Grid::Production P = g.production();  // where Σ|ω|h³ changes (vtm_grid.hpp)
+    out.emplace_back(k + "stretching_m3_s2", P.stretching);
+    out.emplace_back(k + "divergence_term_m3_s2", P.divergence);
+    out.emplace_back(k + "compression_m3_s2", P.compression);
+    out.emplace_back(k + "interior_abs_m3_s", P.abs);
+    out.emplace_back(k + "divergence_abs_m3_s", P.divergence_abs);
     out.emplace_back(k + "cells", static_cast<double>(g.cells()));
     out.emplace_back(k + "vortical_cells", static_cast<double>(v));
     cells += static_cast<long>(g.cells());
@@ -618,6 +633,7 @@ void VorticityTransportWake::diagnostics(WakeDiagnostics& out) const {
   out.emplace_back("outflow_m3_s", outflow().norm());           // |Σ ω h³| out through the grid's open faces
   out.emplace_back("outflow_abs_m3_s", outflow_abs());          // Σ over faces of |Σ ω h³| through each
   out.emplace_back("deposited_abs_m3_s", deposited_abs_);       // Σ |Γ| |ℓ| of every element taken in
+  out.emplace_back("stretched_m3_s", stretched_.norm());          // |Σ ω h³| added by stretch() (advective form)
   out.emplace_back("ledger_residual_m3_s", ledger_residual().norm());  // |in − held − deleted − removed − out|
   out.emplace_back("last_subcycles", static_cast<double>(last_subcycles_));
   out.emplace_back("split_sweeps", static_cast<double>(split_sweeps_));  // sub-cycles split (velocity grew)
@@ -645,6 +661,7 @@ void VorticityTransportWake::state_io(A& a, S& s) {
   io(a, "clipped_abs", s.clipped_abs_);
   io(a, "deposited", s.deposited_);
   io(a, "deposited_abs", s.deposited_abs_);
+  io(a, "stretched", s.stretched_);
   io(a, "flushed_abs", s.flushed_abs_);
   io(a, "time_external", s.time_external_);
   io(a, "time_own", s.time_own_);

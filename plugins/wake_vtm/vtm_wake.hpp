@@ -4,8 +4,14 @@
 // the wake is the vorticity field ω on a sparse Cartesian grid that exists only where there is
 // vorticity (no outer boundary), advanced by the inviscid vorticity transport equation
 //   ∂ω/∂t + u·∇ω − ω·∇u = S,
-// written in conservative form ∂ω/∂t = ∇ × (u × ω) + S and solved by dimensionally split WAF sweeps
-// with a Superbee limiter (vtm_grid.hpp, vtm_operator.hpp). The velocity is the Biot–Savart
+// solved by dimensionally split WAF sweeps with a Superbee limiter (vtm_grid.hpp, vtm_operator.hpp) in
+// one of two forms (`transport_form`):
+//   advective (default): every component advected in flux form, ∂_t ω_i + ∂_j(u_j ω_i) = 0, by WAF
+//     in each sweep, then the stretching (ω·∇)u added by central differences;
+//   flux: ∂ω/∂t = ∇ × (u × ω), the tilting part of the face fluxes central; Σ ω h³ exact by
+//     itself, but a discrete field's divergence then acts as a source u (∇·ω) of |ω| (a cell-
+//     deposited loop in a uniform stream grows Σ|ω_i|h³ by a factor 4 in 30 steps, test
+//     VtmGrid.UniformStreamGrowsNoVorticityInTheAdvectiveForm; docs/vtm.md "Transport form"). The velocity is the Biot–Savart
 // integral of the cells with the Rosenhead–Moore kernel, δ = core_factor · h (default h/√2, which
 // puts a cell's peak induced velocity at its edge; shared/design/vtm.md §5.1), summed by the kernel's
 // fast multipole method (rotorlab/fast_summation.hpp), plus everything else: freestream, the blades'
@@ -31,7 +37,8 @@
 // fast summation, each with the core δ_l = core_factor · h_l. At an interface the WAF stencil sees
 // no vorticity beyond its level's cells, so the flux there is first order; conservation is exact.
 // Limits (docs/vtm.md): no divergence cleaning, no viscous term; far vorticity is deleted beyond
-// max_distance.
+// max_distance. In the advective form Σ ω h³ changes by what the stretching step adds (stretched(),
+// counted in the ledger), zero for a solenoidal field but for boundary terms.
 #pragma once
 #include <rotorlab/fast_summation.hpp>
 #include <rotorlab/params.hpp>
@@ -103,7 +110,11 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   /// The vorticity ledger: deposited − deleted (far, quiet, flushed) − clipped (in bodies) −
   /// outflow − total() [m³/s]; zero to round-off, as the flux form, the conservative level
   /// transfer and the exact deposition keep Σ ω h³ but for what these count.
-  rotorlab::Vec3 ledger_residual() const { return deposited_ - deleted_ - clipped_ - outflow() - total(); }
+  rotorlab::Vec3 ledger_residual() const {
+    return deposited_ + stretched_ - deleted_ - clipped_ - outflow() - total();
+  }
+  /// Σ ω h³ added by the stretching step of the advective form (`transport_form: advective`) [m³/s].
+  rotorlab::Vec3 stretched() const { return stretched_; }
   int last_subcycles() const { return last_subcycles_; }
   double core() const;  ///< δ of the finest level [m]
 
@@ -151,6 +162,8 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   static void state_io(A& a, S& s);
   rotorlab::Vec3 deleted_ = rotorlab::Vec3::Zero(), clipped_ = rotorlab::Vec3::Zero();
   rotorlab::Vec3 deposited_ = rotorlab::Vec3::Zero();
+  rotorlab::Vec3 stretched_ = rotorlab::Vec3::Zero();  // Σ ω h³ added by stretch() (advective form)
+  bool advective_ = false;                              // transport_form: advective
   double deposited_abs_ = 0.0;
   double deleted_abs_ = 0.0;  // Σ |ω| h³ deleted (adapt_all: far and quiet blocks)
   double clipped_abs_ = 0.0, flushed_abs_ = 0.0, flush_ = 1e-8;
