@@ -1,12 +1,13 @@
 # The reductionist study with the wake model of the reference study (§2.6–2.7): Weissinger-L blades
 # shedding into the Vorticity Transport Model (nested grid levels; the propulsor and the bodies in
 # the same grid), each configuration trimmed at μ = 0.15 with a fixed gain K (the case files give
-# it and a start near the prescribed-wake trim). Run:
+# it and a start near a trim). Run:
 #   rotorlab study configs/abc/study_vtm.yaml -o out/abc_vtm
-# Cost at the cases' resolution (main rotor R/10, propulsor R_p/11.2, 68 steps per revolution,
-# 4 blade sub-steps with the propulsor, 32 revolutions) is in docs/performance.md. --quick (the main
-# job) halves the time step (34 steps per revolution: the propulsor turns 45° per step, 11° per
-# sub-step) and runs 10 revolutions, averaging the last 2; none of the three trims in that time.
+# At the cases' resolution (main rotor R/10, propulsor R_p/11.2, 68 steps per revolution, 4 blade
+# sub-steps with the propulsor, 32 revolutions) all three trim (residual ≤ 1.0e-5) in 29 min on 2
+# threads (docs/abc_configuration.md). --quick (the main job) halves the time step (34 steps per
+# revolution: the propulsor turns 45° per step, 11° per sub-step) and runs 10 revolutions,
+# averaging the last 2: a snapshot, not trimmed in that time.
 name: abc_reductionist_vtm
 title: "ABC compound helicopter at μ = 0.15 (Weissinger-L + VTM): isolated rotor, rotor + propulsor, full aircraft"
 variants:
