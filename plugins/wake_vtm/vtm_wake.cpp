@@ -634,7 +634,7 @@ void VorticityTransportWake::diagnostics(WakeDiagnostics& out) const {
   out.emplace_back("outflow_abs_m3_s", outflow_abs());          // Σ over faces of |Σ ω h³| through each
   out.emplace_back("deposited_abs_m3_s", deposited_abs_);       // Σ |Γ| |ℓ| of every element taken in
   out.emplace_back("stretched_m3_s", stretched_.norm());          // |Σ ω h³| added by stretch() (advective form)
-  out.emplace_back("ledger_residual_m3_s", ledger_residual().norm());  // |in − held − deleted − removed − out|
+  out.emplace_back("ledger_residual_m3_s", ledger_residual().norm());  // |in + stretched − held − deleted − removed − out|
   out.emplace_back("last_subcycles", static_cast<double>(last_subcycles_));
   out.emplace_back("split_sweeps", static_cast<double>(split_sweeps_));  // sub-cycles split (velocity grew)
   // Wall time of advance's parts over the run [s].

@@ -107,9 +107,9 @@ class VorticityTransportWake final : public rotorlab::WakeModel {
   rotorlab::Vec3 deposited() const { return deposited_; }
   /// Σ |Γ| |b − a| of the same [m³/s]: the scale of the ledger.
   double deposited_abs() const { return deposited_abs_; }
-  /// The vorticity ledger: deposited − deleted (far, quiet, flushed) − clipped (in bodies) −
-  /// outflow − total() [m³/s]; zero to round-off, as the flux form, the conservative level
-  /// transfer and the exact deposition keep Σ ω h³ but for what these count.
+  /// The vorticity ledger: deposited + stretched − deleted (far, quiet, flushed) − clipped (in
+  /// bodies) − outflow − total() [m³/s]; zero to round-off, as the advection of either form, the
+  /// conservative level transfer and the exact deposition keep Σ ω h³ but for what these count.
   rotorlab::Vec3 ledger_residual() const {
     return deposited_ + stretched_ - deleted_ - clipped_ - outflow() - total();
   }
